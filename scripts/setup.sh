@@ -12,6 +12,14 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev            # the oracle in tests/ and bench/
   libbenchmark-dev                              # bench/
   gnuplot-nox                                   # figures of the experiments
+  libgeographiclib-dev                          # io/: projections of geographic input
+  libgdal-dev gdal-bin libsqlite3-dev sqlite3   # io/: rasters, vector layers, GeoPackage
+  clang                                         # libFuzzer targets of the readers
+  # plugin/: ParaView 5.11 and its own VTK 9.2. paraview-dev does not declare
+  # MPI, double-conversion and the Python headers, but its CMake config needs them.
+  paraview paraview-dev python3-paraview
+  mpi-default-dev libopenmpi-dev libdouble-conversion-dev libpython3-dev
+  xvfb xauth                                    # rendering tests and the GUI smoke test
 )
 
 missing=()
