@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tin VERSION 0.1.0 LANGUAGES CXX)
+project(tin VERSION 0.1.0 LANGUAGES C CXX)  # C: FindMPI, for the ParaView plugin
 
 # A TIN library and tool that keeps a terrain triangulation exactly Delaunay
 # under insertions and deletions (Kao, Mount, Saalfeld). See README.md.
@@ -17,6 +17,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIN_BUILD_BENCH "Build the benchmarks (needs CGAL)" ON)
 option(TIN_BUILD_TOOLS "Build the CLI and data generators" ON)
+option(TIN_BUILD_PLUGIN "Build the VTK filter and ParaView plugin (needs ParaView 5.11)" ON)
 option(TIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(TIN_SANITIZE)
@@ -36,11 +37,21 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT TIN_SANITIZE)
   endif()
 endif()
 
+if(TIN_BUILD_PLUGIN)
+  # The plugin is a shared library that links the static core.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(core)
+add_subdirectory(editing)
 if(TIN_BUILD_TOOLS)
   add_subdirectory(io)
   add_subdirectory(data_gen)
   add_subdirectory(cli)
+endif()
+
+if(TIN_BUILD_PLUGIN)
+  add_subdirectory(plugin)
 endif()
 
 if(TIN_BUILD_TESTS)

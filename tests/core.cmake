@@ -3,3 +3,5 @@ tin_add_test(test_frame_predicates SOURCES test_frame_predicates.cpp LIBS tin_co
 tin_add_test(test_triangulation SOURCES test_triangulation.cpp LIBS tin_core CGAL)
 tin_add_test(test_triangulation_cgal SOURCES test_triangulation_cgal.cpp LIBS tin_core CGAL)
 tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)
+# The editing layer over the core (keyed edits, mirror, sync, edit scripts).
+tin_add_test(test_editing SOURCES test_editing.cpp LIBS tin_editing)

@@ -4,14 +4,17 @@ namespace tin {
 
 void Journal::begin_version() {
   if (!enabled()) return;
-  // Drop the redo line.
-  const std::size_t kept = static_cast<std::size_t>(current_ - oldest_);
-  if (kept < versions_.size()) {
-    entries_.resize(versions_[kept].begin - dropped_entries_);
-    versions_.resize(kept);
-  }
+  redo_line_pending_ = current_ - oldest_ < versions_.size();
   open_begin_ = end_index();
   recording_ = true;
+}
+
+void Journal::drop_redo_line() {
+  const std::size_t kept = static_cast<std::size_t>(current_ - oldest_);
+  entries_.resize(versions_[kept].begin - dropped_entries_);
+  versions_.resize(kept);
+  open_begin_ = end_index();
+  redo_line_pending_ = false;
 }
 
 void Journal::end_version(bool changed) {
@@ -22,6 +25,7 @@ void Journal::end_version(bool changed) {
   }
   if (!recording_) return;
   recording_ = false;
+  redo_line_pending_ = false;
   if (!changed || end_index() == open_begin_) {
     entries_.resize(open_begin_ - dropped_entries_);
     return;

@@ -30,10 +30,14 @@ class Journal {
   std::uint64_t oldest() const { return oldest_; }
   std::uint64_t newest() const { return oldest_ + versions_.size(); }
 
-  // A new version follows the current one; the redo line beyond it is dropped.
+  // A new version follows the current one; the redo line beyond it is
+  // dropped when the update records its first change, so that an update that
+  // changes nothing (a duplicate point refused) leaves redo possible.
   void begin_version();
   void record(const JournalEntry& entry) {
-    if (recording_) entries_.push_back(entry);
+    if (!recording_) return;
+    if (redo_line_pending_) drop_redo_line();
+    entries_.push_back(entry);
   }
   // Closes the version begun last; `changed` says whether the update changed
   // anything (a version that changed nothing is dropped).
@@ -54,9 +58,11 @@ class Journal {
 
  private:
   std::size_t end_index() const { return dropped_entries_ + entries_.size(); }
+  void drop_redo_line();
 
   std::size_t max_versions_;
   bool recording_ = false;
+  bool redo_line_pending_ = false;  // The open version has a redo line to drop at its first change.
   std::uint64_t oldest_ = 0;
   std::uint64_t current_ = 0;
   std::deque<JournalEntry> entries_;

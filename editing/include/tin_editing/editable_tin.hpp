@@ -1,0 +1,142 @@
+// A terrain TIN whose points are named by the user's keys (survey point
+// numbers, VTK ids, or exact coordinates), edited one named point at a time
+// with undo, redo and restore. It is the layer every editing path shares: the
+// VTK filter, `tin replay` and the survey sessions.
+//
+// Each edit (add, remove, move, or a batch of them) is one editor version.
+// An editor version is a range of core versions (a move is a removal and an
+// insertion), and the editor records which vertex each key named before and
+// after, so undo and restore put the key map back exactly, in time
+// proportional to the edits undone, never by a search over all points.
+//
+// Vertices keep their core handles for life (a removed vertex comes back
+// under its handle when a version is restored), so everything an adapter
+// keeps per vertex (its row in a VTK array, say) stays valid across undo.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "tin/triangulation.hpp"
+
+namespace tin::editing {
+
+// One point of the user's: key, plane coordinates, elevation, and the row the
+// caller keeps it in (its index in a VTK array, a line of a file).
+struct KeyedPoint {
+  std::string key;
+  Point2 xy;
+  double z = 0.0;
+  std::uint64_t row = 0;
+};
+
+// Why an edit did nothing.
+enum class EditStatus : std::uint8_t {
+  done,
+  key_exists,      // add: the key names a point of the TIN already.
+  unknown_key,     // remove, move: the key names no point of the TIN.
+  point_exists,    // add, move: another key's point has the same (x, y).
+};
+
+struct EditResult {
+  EditStatus status = EditStatus::done;
+  VertexId vertex;      // The new vertex (done), or the vertex in the way (point_exists).
+  std::string other_key;  // point_exists: the key of the point in the way.
+  explicit operator bool() const { return status == EditStatus::done; }
+};
+
+class EditableTin {
+ public:
+  // `options.max_versions` bounds the core's journal and so the editor's
+  // history; `options.record_changes` is forced on (adapters mirror the mesh
+  // from it).
+  explicit EditableTin(Options options = {});
+
+  // Starts afresh from a point set: one batch build, no history. Points whose
+  // (x, y) repeats an earlier one's are not inserted; their indices in
+  // `points` are returned (keep-first). Keys must be unique (a broken
+  // contract otherwise: callers check).
+  std::vector<std::size_t> load(std::span<const KeyedPoint> points);
+
+  // --- Edits: each is one version -----------------------------------------
+  EditResult add(const KeyedPoint& point);
+  EditResult remove(const std::string& key);
+  // A correction of a surveyed point: new coordinates and elevation (and row)
+  // for the same key, as one version.
+  EditResult move(const KeyedPoint& point);
+
+  // Several edits as one version: begin_batch(), edits, end_batch(). An edit
+  // that fails inside a batch changes nothing and the batch goes on.
+  void begin_batch();
+  void end_batch();
+
+  // --- Versions ------------------------------------------------------------
+  std::uint64_t version() const { return current_; }
+  std::uint64_t oldest_version() const { return first_version_; }
+  std::uint64_t newest_version() const { return first_version_ + versions_.size() - 1; }
+  bool restore(std::uint64_t version);
+  bool undo(std::uint64_t steps = 1);
+  bool redo(std::uint64_t steps = 1);
+
+  // --- Looking -------------------------------------------------------------
+  const Triangulation& triangulation() const { return tin_; }
+  std::size_t size() const { return tin_.vertex_count(); }
+  // The live vertex the key names, or none.
+  VertexId vertex_of(const std::string& key) const;
+  const std::string& key_of(VertexId v) const { return key_of_vertex_[v.value()]; }
+  std::uint64_t row_of(VertexId v) const { return row_of_vertex_[v.value()]; }
+  // The finite triangles each core update of the last call destroyed and
+  // created are handed to this observer (a MeshMirror), update by update, so
+  // that it can follow an edit made of several core updates.
+  using UpdateObserver = void (*)(void* context, const Triangulation&);
+  void set_update_observer(UpdateObserver observer, void* context) {
+    observer_ = observer;
+    observer_context_ = context;
+  }
+
+ private:
+  struct KeyChange {
+    std::string key;
+    VertexId before;  // none: the key named no live point.
+    VertexId after;
+  };
+  // One editor version: the core version it ends at, and the key changes
+  // that lead to it from the previous one.
+  struct Version {
+    std::uint64_t core_version = 0;
+    std::vector<KeyChange> changes;
+  };
+
+  VertexId insert_point(const KeyedPoint& point, EditResult& result);
+  void notify() {
+    if (observer_) observer_(observer_context_, tin_);
+  }
+  void open_version();
+  void close_version();
+  void set_key(const std::string& key, VertexId v);
+  void name_vertex(VertexId v, const KeyedPoint& point);
+
+  Options options_;  // Before tin_, which is made from it.
+  Triangulation tin_;
+  std::unordered_map<std::string, VertexId> vertex_of_key_;  // Live vertices only.
+  std::vector<std::string> key_of_vertex_;                   // By handle, kept after removal.
+  std::vector<std::uint64_t> row_of_vertex_;
+  // versions_[k] is editor version first_version_ + k; the changes of
+  // versions_[0] are never replayed (it is where the kept history starts).
+  // Versions the core's journal no longer reaches are dropped from the front.
+  std::deque<Version> versions_;
+  Version pending_;  // The edit (or batch) under way.
+  std::uint64_t first_version_ = 0;
+  std::uint64_t current_ = 0;
+  int batch_depth_ = 0;
+  bool batch_changed_ = false;
+  UpdateObserver observer_ = nullptr;
+  void* observer_context_ = nullptr;
+};
+
+}  // namespace tin::editing

@@ -1,0 +1,56 @@
+// The finite triangles of a Triangulation as one compact list that follows
+// the triangulation's updates in time proportional to each update.
+//
+// The core names triangles by slots, which include dead slots and the
+// triangles of the symbolic frame; a mesh for VTK, a GeoPackage layer or a
+// file wants cells 0..n-1 and nothing else. The mirror keeps a slot <-> cell
+// map: a dead triangle's cell takes the last cell (swap and pop), a new
+// triangle is appended, and the cells whose content changed are listed so
+// that an adapter rewrites only those (a VTK cell array, say).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tin/triangulation.hpp"
+
+namespace tin::editing {
+
+class MeshMirror {
+ public:
+  // Forgets everything: the next apply() starts from an empty list.
+  void clear();
+  // Takes the triangulation's last update (Triangulation::last_update(); it
+  // must record changes). Cost O(triangles destroyed and created).
+  void apply(const Triangulation& tin);
+  // Starts from the triangulation's current finite triangles, in slot order.
+  void rebuild(const Triangulation& tin);
+
+  std::size_t size() const { return cells_.size(); }
+  // Cell c: the triangle's vertices, counter-clockwise.
+  const std::array<VertexId, 3>& cell(std::size_t c) const { return cells_[c]; }
+  std::span<const std::array<VertexId, 3>> cells() const { return cells_; }
+
+  // The cells written since the last take_dirty() (new or moved content;
+  // possibly >= size() when the list shrank afterwards: skip those), and
+  // whether the list was rebuilt (then every cell is dirty).
+  struct Dirty {
+    std::vector<std::uint32_t> cells;
+    bool everything = false;
+  };
+  Dirty take_dirty();
+
+ private:
+  static constexpr std::uint32_t kNoCell = 0xFFFFFFFFu;
+  void remove_slot(std::uint32_t slot);
+  void add_slot(const Triangulation& tin, std::uint32_t slot);
+
+  std::vector<std::array<VertexId, 3>> cells_;
+  std::vector<std::uint32_t> slot_of_cell_;
+  std::vector<std::uint32_t> cell_of_slot_;
+  Dirty dirty_;
+};
+
+}  // namespace tin::editing

@@ -1,0 +1,208 @@
+#include "tin_editing/editable_tin.hpp"
+
+#include <cassert>
+
+namespace tin::editing {
+
+namespace {
+Options recording_changes(Options options) {
+  options.record_changes = true;
+  return options;
+}
+}  // namespace
+
+EditableTin::EditableTin(Options options)
+    : options_(recording_changes(options)), tin_(options_) {
+  versions_.push_back({tin_.version(), {}});
+}
+
+std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
+  tin_ = Triangulation(options_);
+  vertex_of_key_.clear();
+  vertex_of_key_.reserve(points.size());
+  key_of_vertex_.clear();
+  row_of_vertex_.clear();
+  std::vector<Point2> xy(points.size());
+  std::vector<double> z(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) xy[i] = points[i].xy, z[i] = points[i].z;
+  const BatchResult batch = tin_.insert_batch(xy, z);
+  std::vector<std::size_t> duplicates;
+  duplicates.reserve(batch.duplicates.size());
+  for (const DuplicatePoint& d : batch.duplicates) duplicates.push_back(d.input_index);
+  std::vector<bool> repeated(points.size(), false);
+  for (std::size_t i : duplicates) repeated[i] = true;
+  key_of_vertex_.resize(tin_.vertex_slot_count());
+  row_of_vertex_.resize(tin_.vertex_slot_count());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!repeated[i]) {
+      name_vertex(batch.vertex_of_input[i], points[i]);
+      vertex_of_key_.emplace(points[i].key, batch.vertex_of_input[i]);
+    }
+  versions_.clear();
+  versions_.push_back({tin_.version(), {}});
+  first_version_ = 0;
+  current_ = 0;
+  batch_depth_ = 0;
+  notify();
+  return duplicates;
+}
+
+void EditableTin::name_vertex(VertexId v, const KeyedPoint& point) {
+  if (key_of_vertex_.size() <= v.value()) {
+    key_of_vertex_.resize(v.value() + 1);
+    row_of_vertex_.resize(v.value() + 1);
+  }
+  key_of_vertex_[v.value()] = point.key;
+  row_of_vertex_[v.value()] = point.row;
+}
+
+VertexId EditableTin::vertex_of(const std::string& key) const {
+  const auto it = vertex_of_key_.find(key);
+  return it == vertex_of_key_.end() ? VertexId::none() : it->second;
+}
+
+void EditableTin::set_key(const std::string& key, VertexId v) {
+  if (v.is_none())
+    vertex_of_key_.erase(key);
+  else
+    vertex_of_key_[key] = v;
+}
+
+void EditableTin::open_version() {
+  if (batch_depth_ > 0) return;
+  pending_ = Version{};
+}
+
+void EditableTin::close_version() {
+  if (batch_depth_ > 0) {
+    batch_changed_ = true;
+    return;
+  }
+  // An edit after an undo drops the versions after the current one (the
+  // core has dropped its own at the edit's first change).
+  versions_.resize(current_ - first_version_ + 1);
+  pending_.core_version = tin_.version();
+  versions_.push_back(std::move(pending_));
+  ++current_;
+  // The core keeps Options::max_versions versions; keep what it can reach.
+  while (versions_.size() > 1 && versions_.front().core_version < tin_.oldest_version()) {
+    versions_.pop_front();
+    ++first_version_;
+  }
+}
+
+void EditableTin::begin_batch() {
+  if (batch_depth_ == 0) {
+    open_version();
+    batch_changed_ = false;
+  }
+  ++batch_depth_;
+}
+
+void EditableTin::end_batch() {
+  assert(batch_depth_ > 0);
+  if (--batch_depth_ > 0) return;
+  if (batch_changed_) close_version();  // Else nothing happened: no version.
+}
+
+// Inserts the point's vertex; on a clash fills `result` and returns none.
+VertexId EditableTin::insert_point(const KeyedPoint& point, EditResult& result) {
+  const InsertResult inserted = tin_.insert(point.xy, point.z);
+  if (!inserted.inserted) {
+    result.status = EditStatus::point_exists;
+    result.vertex = inserted.vertex;
+    result.other_key = key_of(inserted.vertex);
+    return VertexId::none();
+  }
+  notify();
+  name_vertex(inserted.vertex, point);
+  return inserted.vertex;
+}
+
+EditResult EditableTin::add(const KeyedPoint& point) {
+  EditResult result;
+  if (!vertex_of(point.key).is_none()) {
+    result.status = EditStatus::key_exists;
+    result.vertex = vertex_of(point.key);
+    return result;
+  }
+  open_version();
+  const VertexId v = insert_point(point, result);
+  if (v.is_none()) return result;
+  pending_.changes.push_back({point.key, VertexId::none(), v});
+  set_key(point.key, v);
+  result.vertex = v;
+  close_version();
+  return result;
+}
+
+EditResult EditableTin::remove(const std::string& key) {
+  EditResult result;
+  const VertexId v = vertex_of(key);
+  if (v.is_none()) {
+    result.status = EditStatus::unknown_key;
+    return result;
+  }
+  open_version();
+  tin_.remove(v);
+  notify();
+  pending_.changes.push_back({key, v, VertexId::none()});
+  set_key(key, VertexId::none());
+  close_version();
+  return result;
+}
+
+EditResult EditableTin::move(const KeyedPoint& point) {
+  EditResult result;
+  const VertexId old = vertex_of(point.key);
+  if (old.is_none()) {
+    result.status = EditStatus::unknown_key;
+    return result;
+  }
+  open_version();
+  VertexId moved;
+  if (tin_.point(old) == point.xy) {
+    // Only the elevation (or the row) changes: the triangles stay, but the
+    // vertex is replaced so that undo brings the old elevation back.
+    tin_.remove(old);
+    notify();
+    moved = insert_point(point, result);
+    assert(!moved.is_none());
+  } else {
+    // Insert first: if another point is in the way nothing has changed yet.
+    moved = insert_point(point, result);
+    if (moved.is_none()) return result;
+    tin_.remove(old);
+    notify();
+  }
+  pending_.changes.push_back({point.key, old, moved});
+  set_key(point.key, moved);
+  result.vertex = moved;
+  close_version();
+  return result;
+}
+
+bool EditableTin::restore(std::uint64_t version) {
+  if (version < oldest_version() || version > newest_version() || batch_depth_ > 0) return false;
+  if (version == current_) return true;
+  const bool ok = tin_.restore(versions_[version - first_version_].core_version);
+  assert(ok);
+  (void)ok;
+  notify();
+  while (current_ > version) {
+    const auto& changes = versions_[current_ - first_version_].changes;
+    for (auto it = changes.rbegin(); it != changes.rend(); ++it) set_key(it->key, it->before);
+    --current_;
+  }
+  while (current_ < version) {
+    ++current_;
+    for (const KeyChange& change : versions_[current_ - first_version_].changes) set_key(change.key, change.after);
+  }
+  return true;
+}
+
+bool EditableTin::undo(std::uint64_t steps) { return steps <= current_ - first_version_ && restore(current_ - steps); }
+
+bool EditableTin::redo(std::uint64_t steps) { return steps <= newest_version() - current_ && restore(current_ + steps); }
+
+}  // namespace tin::editing

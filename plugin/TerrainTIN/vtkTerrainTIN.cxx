@@ -1,0 +1,749 @@
+#include "vtkTerrainTIN.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+#include "vtkAppendFilter.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "tin_editing/edit_script.hpp"
+#include "tin_editing/editable_tin.hpp"
+#include "tin_editing/mesh_mirror.hpp"
+#include "tin_editing/point_set_sync.hpp"
+#include "tin_editing/terrain_attributes.hpp"
+
+namespace
+{
+
+using tin::editing::KeyedPoint;
+
+// A growable buffer that a VTK array views without owning it, so that the
+// array can shrink and grow by one cell without VTK reallocating (and
+// copying) its storage: vtkGenericDataArray reallocates on every shrink.
+template <class T, class Array>
+struct ViewedBuffer
+{
+  std::vector<T> values;
+  vtkNew<Array> array;
+  void Publish(vtkIdType count)
+  {
+    array->SetArray(values.data(), count, /*save=*/1);
+    array->Modified();
+  }
+};
+
+// The key of a point identified by its coordinates: the bytes of x and y,
+// then the occurrence number for repeats, so that every point has a key and
+// repeated points become keep-first duplicates.
+std::string CoordinateKey(double x, double y, std::size_t occurrence)
+{
+  std::string key(2 * sizeof(double), '\0');
+  std::memcpy(key.data(), &x, sizeof x);
+  std::memcpy(key.data() + sizeof x, &y, sizeof y);
+  if (occurrence > 0)
+  {
+    key += '#';
+    key += std::to_string(occurrence);
+  }
+  return key;
+}
+
+std::string IdKey(vtkAbstractArray* ids, vtkIdType i)
+{
+  if (auto* strings = vtkStringArray::SafeDownCast(ids))
+  {
+    return strings->GetValue(i);
+  }
+  auto* numbers = vtkDataArray::SafeDownCast(ids);
+  if (numbers->GetDataType() == VTK_FLOAT || numbers->GetDataType() == VTK_DOUBLE)
+  {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, numbers->GetComponent(i, 0)).ptr;
+    return std::string(text, end);
+  }
+  return ids->GetVariantValue(i).ToString();
+}
+
+} // namespace
+
+struct vtkTerrainTIN::Internals
+{
+  std::unique_ptr<tin::editing::EditableTin> Tin;
+  std::unique_ptr<tin::editing::PointSetSync> Sync;
+  tin::editing::MeshMirror Mirror;
+
+  // Output rows: one per vertex the TIN has had since the last rebuild.
+  vtkNew<vtkPoints> RowPoints;
+  vtkNew<vtkPointData> RowData;
+  vtkPointSet* CurrentInput = nullptr; // During a sync: where new rows copy from.
+
+  vtkNew<vtkCellArray> Cells;
+  ViewedBuffer<vtkTypeInt64, vtkTypeInt64Array> Offsets;
+  ViewedBuffer<vtkTypeInt64, vtkTypeInt64Array> Connectivity;
+  ViewedBuffer<double, vtkDoubleArray> Slope;
+  ViewedBuffer<double, vtkDoubleArray> Aspect;
+
+  vtkMTimeType InputTime = 0;
+  std::string Configuration; // The options a TIN was built with.
+  std::string AppliedScript;
+  tin::editing::SyncReport LastSync;
+  std::string LastOperation = "none";
+
+  Internals()
+  {
+    this->RowPoints->SetDataTypeToDouble();
+    this->Slope.array->SetName("Slope");
+    this->Aspect.array->SetName("Aspect");
+  }
+
+  static void Observe(void* self, const tin::Triangulation& tin)
+  {
+    static_cast<Internals*>(self)->Mirror.apply(tin);
+  }
+
+  bool Built() const { return this->Tin != nullptr; }
+
+  // A build numbers the rows as the input does: row i is input point i.
+  void StartRowsFromInput()
+  {
+    this->Mirror.clear();
+    vtkPoints* source = this->CurrentInput->GetPoints();
+    const vtkIdType n = this->CurrentInput->GetNumberOfPoints();
+    this->RowPoints->SetNumberOfPoints(n);
+    for (vtkIdType i = 0; i < n && source; ++i)
+    {
+      this->RowPoints->SetPoint(i, source->GetPoint(i));
+    }
+    this->RowData->DeepCopy(this->CurrentInput->GetPointData());
+  }
+
+  // Appends a row for a point of the current input, copying its data.
+  vtkIdType AppendInputRow(vtkIdType from)
+  {
+    const vtkIdType row = this->RowPoints->InsertNextPoint(this->CurrentInput->GetPoint(from));
+    vtkPointData* source = this->CurrentInput->GetPointData();
+    for (int a = 0; a < this->RowData->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* target = this->RowData->GetAbstractArray(a);
+      vtkAbstractArray* match = source->GetAbstractArray(target->GetName());
+      if (match && match->GetDataType() == target->GetDataType() &&
+        match->GetNumberOfComponents() == target->GetNumberOfComponents())
+      {
+        target->InsertTuple(row, from, match);
+      }
+      else
+      {
+        this->AppendDefault(target, row, "", 0.0, "", "");
+      }
+    }
+    return row;
+  }
+
+  // Appends a row for a point made by the editing API: its id goes into the
+  // id array and its elevation into the elevation array, other arrays get
+  // NaN (floating point), 0 or "".
+  vtkIdType AppendEditedRow(const std::string& id, double x, double y, double z, const std::string& idArray,
+    const std::string& elevationArray)
+  {
+    const vtkIdType row = this->RowPoints->InsertNextPoint(x, y, z);
+    for (int a = 0; a < this->RowData->GetNumberOfArrays(); ++a)
+    {
+      this->AppendDefault(this->RowData->GetAbstractArray(a), row, id, z, idArray, elevationArray);
+    }
+    return row;
+  }
+
+  void AppendDefault(vtkAbstractArray* target, vtkIdType row, const std::string& id, double z,
+    const std::string& idArray, const std::string& elevationArray)
+  {
+    const char* name = target->GetName() ? target->GetName() : "";
+    if (auto* strings = vtkStringArray::SafeDownCast(target))
+    {
+      strings->InsertValue(row, !idArray.empty() && idArray == name ? id : std::string());
+      return;
+    }
+    auto* numbers = vtkDataArray::SafeDownCast(target);
+    if (!numbers)
+    {
+      target->SetNumberOfTuples(row + 1);
+      return;
+    }
+    const bool floating = numbers->GetDataType() == VTK_FLOAT || numbers->GetDataType() == VTK_DOUBLE;
+    double value = floating ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+    if (!elevationArray.empty() && elevationArray == name)
+    {
+      value = z;
+    }
+    else if (!idArray.empty() && idArray == name)
+    {
+      double parsed = 0;
+      const auto [end, error] = std::from_chars(id.data(), id.data() + id.size(), parsed);
+      if (error == std::errc() && end == id.data() + id.size())
+      {
+        value = parsed;
+      }
+    }
+    std::vector<double> tuple(numbers->GetNumberOfComponents(), value);
+    numbers->InsertTuple(row, tuple.data());
+  }
+
+  // Writes the TIN's triangles into the output arrays: only the cells the
+  // edits since the last flush touched, unless the list was rebuilt.
+  void FlushCells(bool slopeAspect)
+  {
+    const auto dirty = this->Mirror.take_dirty();
+    const std::size_t count = this->Mirror.size();
+    const tin::Triangulation& tin = this->Tin->triangulation();
+    auto& offsets = this->Offsets.values;
+    if (offsets.empty())
+    {
+      offsets.push_back(0);
+    }
+    while (offsets.size() < count + 1)
+    {
+      offsets.push_back(static_cast<vtkTypeInt64>(3 * offsets.size()));
+    }
+    this->Connectivity.values.resize(std::max(this->Connectivity.values.size(), 3 * count));
+    if (slopeAspect)
+    {
+      this->Slope.values.resize(std::max(this->Slope.values.size(), count));
+      this->Aspect.values.resize(std::max(this->Aspect.values.size(), count));
+    }
+    auto write = [&](std::size_t c) {
+      const auto& cell = this->Mirror.cell(c);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Connectivity.values[3 * c + k] = static_cast<vtkTypeInt64>(this->Tin->row_of(cell[k]));
+      }
+      if (slopeAspect)
+      {
+        const auto attributes = tin::editing::slope_aspect(
+          { tin.point(cell[0]), tin.point(cell[1]), tin.point(cell[2]) },
+          { tin.elevation(cell[0]), tin.elevation(cell[1]), tin.elevation(cell[2]) });
+        this->Slope.values[c] = attributes.slope_degrees;
+        this->Aspect.values[c] = attributes.aspect_degrees;
+      }
+    };
+    if (dirty.everything)
+    {
+      for (std::size_t c = 0; c < count; ++c)
+      {
+        write(c);
+      }
+    }
+    else
+    {
+      for (std::uint32_t c : dirty.cells)
+      {
+        if (c < count)
+        {
+          write(c);
+        }
+      }
+    }
+    this->Offsets.Publish(static_cast<vtkIdType>(count + 1));
+    this->Connectivity.Publish(static_cast<vtkIdType>(3 * count));
+    this->Cells->SetData(this->Offsets.array, this->Connectivity.array);
+    if (slopeAspect)
+    {
+      this->Slope.Publish(static_cast<vtkIdType>(count));
+      this->Aspect.Publish(static_cast<vtkIdType>(count));
+    }
+  }
+};
+
+vtkStandardNewMacro(vtkTerrainTIN);
+
+vtkTerrainTIN::vtkTerrainTIN()
+  : Internal(new Internals)
+{
+}
+
+vtkTerrainTIN::~vtkTerrainTIN() = default;
+
+int vtkTerrainTIN::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+namespace
+{
+// ParaView's array lists name "no array" by these entries (TerrainTIN.xml).
+std::string ArrayNameOrNone(const char* name, const char* noneEntry)
+{
+  return !name || std::strcmp(name, noneEntry) == 0 ? std::string() : std::string(name);
+}
+} // namespace
+
+void vtkTerrainTIN::SetElevationArrayName(const char* name)
+{
+  const std::string value = ArrayNameOrNone(name, "(z coordinate)");
+  if (value != this->ElevationArrayName)
+  {
+    this->ElevationArrayName = value;
+    this->Modified();
+  }
+}
+
+void vtkTerrainTIN::SetIdArrayName(const char* name)
+{
+  const std::string value = ArrayNameOrNone(name, "(exact x and y)");
+  if (value != this->IdArrayName)
+  {
+    this->IdArrayName = value;
+    this->Modified();
+  }
+}
+
+void vtkTerrainTIN::SetEditScript(const char* script)
+{
+  const std::string text = script ? script : "";
+  if (text != this->EditScript)
+  {
+    this->EditScript = text;
+    this->Modified();
+  }
+}
+
+namespace
+{
+// The points of the input as keyed points, or the reason they cannot be.
+struct InputPoints
+{
+  std::vector<KeyedPoint> points;
+  std::string problem;
+};
+
+InputPoints ReadInput(vtkPointSet* input, const std::string& idName, const std::string& elevationName,
+  bool duplicatesAreErrors)
+{
+  InputPoints result;
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkAbstractArray* ids = nullptr;
+  vtkDataArray* elevation = nullptr;
+  if (!idName.empty())
+  {
+    ids = input->GetPointData()->GetAbstractArray(idName.c_str());
+    if (!ids || (!vtkStringArray::SafeDownCast(ids) && !vtkDataArray::SafeDownCast(ids)))
+    {
+      result.problem = "the input has no point array '" + idName + "' for the ids";
+      return result;
+    }
+  }
+  if (!elevationName.empty())
+  {
+    elevation = input->GetPointData()->GetArray(elevationName.c_str());
+    if (!elevation)
+    {
+      result.problem = "the input has no numeric point array '" + elevationName + "' for the elevation";
+      return result;
+    }
+  }
+  result.points.resize(n);
+  std::unordered_map<std::string, std::size_t> occurrences;
+  std::unordered_map<std::string, vtkIdType> first_at_xy;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    KeyedPoint& point = result.points[i];
+    point.xy = { p[0], p[1] };
+    point.z = elevation ? elevation->GetComponent(i, 0) : p[2];
+    point.row = static_cast<std::uint64_t>(i);
+    if (ids)
+    {
+      point.key = IdKey(ids, i);
+    }
+    else
+    {
+      const std::string xy = CoordinateKey(p[0], p[1], 0);
+      const std::size_t occurrence = occurrences[xy]++;
+      point.key = occurrence == 0 ? xy : CoordinateKey(p[0], p[1], occurrence);
+    }
+    if (duplicatesAreErrors)
+    {
+      const auto [it, fresh] = first_at_xy.emplace(CoordinateKey(p[0], p[1], 0), i);
+      if (!fresh)
+      {
+        result.problem = "points " + std::to_string(it->second) + " and " + std::to_string(i) +
+          " have the same x and y (DuplicatePolicy is error)";
+        return result;
+      }
+    }
+  }
+  result.problem = tin::editing::PointSetSync::find_problem(result.points);
+  return result;
+}
+} // namespace
+
+int vtkTerrainTIN::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  if (!input)
+  {
+    vtkErrorMacro("the input is not a vtkPointSet");
+    return 0;
+  }
+
+  // Under MPI, rank 0 triangulates the points of every rank.
+  vtkSmartPointer<vtkUnstructuredGrid> gathered;
+  bool inputChanged = input->GetMTime() != in.InputTime;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+    controller->Gather(input, pieces, 0);
+    if (controller->GetLocalProcessId() != 0)
+    {
+      return 1;
+    }
+    vtkNew<vtkAppendFilter> append;
+    for (const auto& piece : pieces)
+    {
+      append->AddInputData(piece);
+    }
+    append->Update();
+    gathered = append->GetOutput();
+    input = gathered;
+    inputChanged = true; // A gathered set is new every time; the sync finds what really changed.
+  }
+
+  const std::string configuration = this->ElevationArrayName + '\n' + this->IdArrayName + '\n' +
+    std::to_string(this->LocateMethod) + std::to_string(this->Reorganize) +
+    std::to_string(this->DuplicatePolicy) + '\n' + std::to_string(this->MaxVersions);
+  const bool rebuild = !in.Built() || configuration != in.Configuration;
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro(<< message);
+    if (in.Built())
+    {
+      in.FlushCells(this->ComputeSlopeAspect); // The previous TIN stays the output.
+      output->SetPoints(in.RowPoints);
+      output->GetPointData()->ShallowCopy(in.RowData);
+      output->SetPolys(in.Cells);
+    }
+    return 0;
+  };
+
+  if (rebuild || inputChanged)
+  {
+    InputPoints points = ReadInput(input, this->IdArrayName, this->ElevationArrayName,
+      this->DuplicatePolicy == DUPLICATE_ERROR);
+    if (!points.problem.empty())
+    {
+      return fail(points.problem);
+    }
+    this->UpdateProgress(0.1);
+    if (this->GetAbortExecute())
+    {
+      return fail("aborted before the TIN changed");
+    }
+    if (rebuild)
+    {
+      tin::Options options;
+      options.locate = this->LocateMethod == WALK ? tin::LocateMethod::walk
+        : this->LocateMethod == BUCKETING         ? tin::LocateMethod::bucketing
+                                                  : tin::LocateMethod::history_dag;
+      options.reorganize = this->Reorganize;
+      options.max_versions = static_cast<std::size_t>(std::max<vtkIdType>(this->MaxVersions, 0));
+      in.Tin = std::make_unique<tin::editing::EditableTin>(options);
+      in.Tin->set_update_observer(&Internals::Observe, &in);
+      in.Sync = std::make_unique<tin::editing::PointSetSync>(*in.Tin, this->RebuildFraction);
+      in.Sync->set_row_assigner([&in](const KeyedPoint& p) { return in.AppendInputRow(p.row); });
+      in.Sync->set_rebuild_listener([&in] { in.StartRowsFromInput(); });
+      in.Configuration = configuration;
+    }
+    in.Sync->set_rebuild_fraction(this->RebuildFraction);
+    in.CurrentInput = input;
+    in.LastSync = in.Sync->sync(points.points);
+    in.CurrentInput = nullptr;
+    in.InputTime = vtkPointSet::GetData(inputVector[0], 0)->GetMTime();
+    in.LastOperation = in.LastSync.rebuilt ? "build" : "input";
+    if (in.LastSync.waiting_duplicates > 0 && in.LastSync.rebuilt)
+    {
+      vtkWarningMacro(<< in.LastSync.waiting_duplicates
+                      << " points repeat the x and y of an earlier point and are left out of the TIN");
+    }
+  }
+  this->UpdateProgress(0.8);
+
+  if (this->EditScript != in.AppliedScript)
+  {
+    in.AppliedScript = this->EditScript;
+    try
+    {
+      const auto commands = tin::editing::parse_edit_script(this->EditScript);
+      const vtkIdType before = in.Tin->version();
+      try
+      {
+        tin::editing::apply_edit_script(*in.Tin, commands, [&](const tin::editing::EditCommand& c) {
+          return static_cast<std::uint64_t>(in.AppendEditedRow(
+            c.id, c.x, c.y, c.z, this->IdArrayName, this->ElevationArrayName));
+        });
+        in.LastOperation = "script";
+      }
+      catch (const tin::editing::EditScriptError&)
+      {
+        in.Tin->restore(before);
+        throw;
+      }
+    }
+    catch (const tin::editing::EditScriptError& e)
+    {
+      return fail("edit script line " + std::string(e.what()) + "; the script was not applied");
+    }
+  }
+
+  in.FlushCells(this->ComputeSlopeAspect);
+  output->SetPoints(in.RowPoints);
+  output->GetPointData()->ShallowCopy(in.RowData);
+  output->SetPolys(in.Cells);
+  if (this->ComputeSlopeAspect)
+  {
+    output->GetCellData()->AddArray(in.Slope.array);
+    output->GetCellData()->AddArray(in.Aspect.array);
+  }
+
+  const tin::Triangulation& tin = in.Tin->triangulation();
+  const tin::Statistics& stats = tin.statistics();
+  vtkFieldData* field = output->GetFieldData();
+  auto add = [field](const char* name, double value) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->InsertNextValue(value);
+    field->AddArray(array);
+  };
+  add("TIN_Version", static_cast<double>(in.Tin->version()));
+  add("TIN_OldestVersion", static_cast<double>(in.Tin->oldest_version()));
+  add("TIN_NewestVersion", static_cast<double>(in.Tin->newest_version()));
+  add("TIN_Points", static_cast<double>(tin.vertex_count()));
+  add("TIN_Triangles", static_cast<double>(in.Mirror.size()));
+  add("TIN_EdgeSwaps", static_cast<double>(stats.edge_swaps + stats.deletion_swaps));
+  add("TIN_PointMoves", static_cast<double>(stats.point_moves));
+  add("TIN_LastAdded", static_cast<double>(in.LastSync.added));
+  add("TIN_LastRemoved", static_cast<double>(in.LastSync.removed));
+  add("TIN_LastMoved", static_cast<double>(in.LastSync.moved));
+  add("TIN_LastRebuilt", in.LastSync.rebuilt ? 1.0 : 0.0);
+  add("TIN_WaitingDuplicates", static_cast<double>(in.Sync->waiting_count()));
+  vtkNew<vtkStringArray> operation;
+  operation->SetName("TIN_LastOperation");
+  operation->InsertNextValue(in.LastOperation);
+  field->AddArray(operation);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+namespace
+{
+bool OnOtherRank()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 && controller->GetLocalProcessId() != 0;
+}
+} // namespace
+
+bool vtkTerrainTIN::AddPoint(const char* id, double x, double y, double z)
+{
+  if (OnOtherRank())
+  {
+    return true; // Rank 0 holds the TIN.
+  }
+  Internals& in = *this->Internal;
+  if (!in.Built())
+  {
+    vtkErrorMacro("AddPoint: there is no TIN yet; update the filter once first");
+    return false;
+  }
+  if (!id || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+  {
+    vtkErrorMacro("AddPoint: an id and finite coordinates are needed");
+    return false;
+  }
+  if (!in.Tin->vertex_of(id).is_none())
+  {
+    vtkErrorMacro("AddPoint: id '" << id << "' is in the TIN already");
+    return false;
+  }
+  const vtkIdType row = in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName);
+  const auto result = in.Tin->add({ id, { x, y }, z, static_cast<std::uint64_t>(row) });
+  if (!result)
+  {
+    vtkErrorMacro("AddPoint: the point (" << x << ", " << y << ") is in the TIN already as id '"
+                                          << result.other_key << "'");
+    return false;
+  }
+  in.LastOperation = "add";
+  this->Modified();
+  return true;
+}
+
+bool vtkTerrainTIN::RemovePoint(const char* id)
+{
+  if (OnOtherRank())
+  {
+    return true;
+  }
+  Internals& in = *this->Internal;
+  if (!in.Built() || !id || !in.Tin->remove(id))
+  {
+    vtkErrorMacro("RemovePoint: no point with id '" << (id ? id : "") << "' in the TIN");
+    return false;
+  }
+  in.LastOperation = "remove";
+  this->Modified();
+  return true;
+}
+
+bool vtkTerrainTIN::MovePoint(const char* id, double x, double y, double z)
+{
+  if (OnOtherRank())
+  {
+    return true;
+  }
+  Internals& in = *this->Internal;
+  if (!in.Built() || !id || in.Tin->vertex_of(id).is_none())
+  {
+    vtkErrorMacro("MovePoint: no point with id '" << (id ? id : "") << "' in the TIN");
+    return false;
+  }
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+  {
+    vtkErrorMacro("MovePoint: the coordinates must be finite");
+    return false;
+  }
+  const vtkIdType row = in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName);
+  const auto result = in.Tin->move({ id, { x, y }, z, static_cast<std::uint64_t>(row) });
+  if (!result)
+  {
+    vtkErrorMacro("MovePoint: the point (" << x << ", " << y << ") is in the TIN already as id '"
+                                           << result.other_key << "'");
+    return false;
+  }
+  in.LastOperation = "move";
+  this->Modified();
+  return true;
+}
+
+bool vtkTerrainTIN::RestoreVersion(vtkIdType version)
+{
+  if (OnOtherRank())
+  {
+    return true;
+  }
+  Internals& in = *this->Internal;
+  if (!in.Built() || version < 0 || !in.Tin->restore(static_cast<std::uint64_t>(version)))
+  {
+    vtkErrorMacro("RestoreVersion: version " << version << " is not kept (versions "
+                                             << this->GetOldestVersion() << " to "
+                                             << this->GetNewestVersion() << ")");
+    return false;
+  }
+  in.LastOperation = "restore";
+  this->Modified();
+  return true;
+}
+
+bool vtkTerrainTIN::Undo()
+{
+  if (OnOtherRank())
+  {
+    return true;
+  }
+  if (this->GetVersion() <= this->GetOldestVersion())
+  {
+    vtkErrorMacro("Undo: nothing to undo");
+    return false;
+  }
+  return this->RestoreVersion(this->GetVersion() - 1);
+}
+
+bool vtkTerrainTIN::Redo()
+{
+  if (OnOtherRank())
+  {
+    return true;
+  }
+  if (this->GetVersion() >= this->GetNewestVersion())
+  {
+    vtkErrorMacro("Redo: nothing to redo");
+    return false;
+  }
+  return this->RestoreVersion(this->GetVersion() + 1);
+}
+
+vtkIdType vtkTerrainTIN::GetVersion()
+{
+  return this->Internal->Built() ? static_cast<vtkIdType>(this->Internal->Tin->version()) : 0;
+}
+
+vtkIdType vtkTerrainTIN::GetOldestVersion()
+{
+  return this->Internal->Built() ? static_cast<vtkIdType>(this->Internal->Tin->oldest_version()) : 0;
+}
+
+vtkIdType vtkTerrainTIN::GetNewestVersion()
+{
+  return this->Internal->Built() ? static_cast<vtkIdType>(this->Internal->Tin->newest_version()) : 0;
+}
+
+vtkIdType vtkTerrainTIN::GetNumberOfTINPoints()
+{
+  return this->Internal->Built() ? static_cast<vtkIdType>(this->Internal->Tin->size()) : 0;
+}
+
+vtkIdType vtkTerrainTIN::GetNumberOfTINTriangles()
+{
+  return static_cast<vtkIdType>(this->Internal->Mirror.size());
+}
+
+bool vtkTerrainTIN::ValidateTIN()
+{
+  if (!this->Internal->Built())
+  {
+    return true;
+  }
+  const tin::ValidationReport report = this->Internal->Tin->triangulation().validate();
+  for (const std::string& problem : report.problems)
+  {
+    vtkErrorMacro(<< problem);
+  }
+  return report.ok;
+}
+
+void vtkTerrainTIN::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ElevationArrayName: " << this->ElevationArrayName << "\n";
+  os << indent << "IdArrayName: " << this->IdArrayName << "\n";
+  os << indent << "LocateMethod: " << this->LocateMethod << "\n";
+  os << indent << "Reorganize: " << this->Reorganize << "\n";
+  os << indent << "DuplicatePolicy: " << this->DuplicatePolicy << "\n";
+  os << indent << "RebuildFraction: " << this->RebuildFraction << "\n";
+  os << indent << "ComputeSlopeAspect: " << this->ComputeSlopeAspect << "\n";
+  os << indent << "MaxVersions: " << this->MaxVersions << "\n";
+  os << indent << "Version: " << this->GetVersion() << "\n";
+  os << indent << "TIN points: " << this->GetNumberOfTINPoints() << "\n";
+  os << indent << "TIN triangles: " << this->GetNumberOfTINTriangles() << "\n";
+}

@@ -1,0 +1,272 @@
+// The editing layer: keyed edits with undo, the compact triangle mirror, and
+// the sync of a replaced point set, each checked after every step against a
+// fresh build of the same points (the TIN is unique, so they must be equal).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <set>
+
+#include "tin_editing/edit_script.hpp"
+#include "tin_editing/editable_tin.hpp"
+#include "tin_editing/mesh_mirror.hpp"
+#include "tin_editing/point_set_sync.hpp"
+#include "tin_editing/terrain_attributes.hpp"
+
+namespace tin::editing {
+namespace {
+
+using CoordinateTriangle = std::array<std::pair<double, double>, 3>;
+
+CoordinateTriangle canonical(std::array<Point2, 3> p) {
+  CoordinateTriangle t{{{p[0].x, p[0].y}, {p[1].x, p[1].y}, {p[2].x, p[2].y}}};
+  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // Orientation kept.
+  return t;
+}
+
+std::set<CoordinateTriangle> triangles_of(const Triangulation& tin) {
+  std::set<CoordinateTriangle> result;
+  for (const auto& t : tin.finite_triangles()) result.insert(canonical({tin.point(t[0]), tin.point(t[1]), tin.point(t[2])}));
+  return result;
+}
+
+std::set<CoordinateTriangle> triangles_of(const Triangulation& tin, const MeshMirror& mirror) {
+  std::set<CoordinateTriangle> result;
+  for (const auto& t : mirror.cells()) result.insert(canonical({tin.point(t[0]), tin.point(t[1]), tin.point(t[2])}));
+  return result;
+}
+
+std::set<CoordinateTriangle> fresh_triangles(const std::vector<Point2>& points) {
+  Triangulation fresh({.locate = LocateMethod::walk});
+  fresh.insert_batch(points);
+  return triangles_of(fresh);
+}
+
+void observe(void* mirror, const Triangulation& tin) { static_cast<MeshMirror*>(mirror)->apply(tin); }
+
+// A small integer lattice makes cocircular and collinear points common.
+Point2 lattice_point(std::mt19937_64& random) {
+  std::uniform_int_distribution<int> coordinate(0, 12);
+  return {double(coordinate(random)), double(coordinate(random))};
+}
+
+TEST(EditableTin, RandomEditsUndoAndRestoreMatchFreshBuilds) {
+  for (LocateMethod method : {LocateMethod::history_dag, LocateMethod::walk}) {
+    EditableTin tin({.locate = method, .seed = 3});
+    MeshMirror mirror;
+    tin.set_update_observer(&observe, &mirror);
+    std::mt19937_64 random(11);
+    std::map<std::uint64_t, std::map<std::string, Point2>> live_at_version;  // What each version holds.
+    std::map<std::string, Point2> live;
+    live_at_version[tin.version()] = live;
+    int next_key = 0;
+    for (int step = 0; step < 400; ++step) {
+      const int action = std::uniform_int_distribution<int>(0, 9)(random);
+      if (action < 4 || live.size() < 3) {
+        const std::string key = "p" + std::to_string(next_key++);
+        const Point2 p = lattice_point(random);
+        const EditResult r = tin.add({key, p, 1.0, 0});
+        bool taken = false;
+        for (const auto& [k, q] : live) taken |= q == p;
+        ASSERT_EQ(bool(r), !taken);
+        if (r) live[key] = p;
+        else EXPECT_EQ(r.status, EditStatus::point_exists);
+      } else if (action < 6) {
+        auto it = std::next(live.begin(), std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(random));
+        ASSERT_TRUE(tin.remove(it->first));
+        live.erase(it);
+      } else if (action < 8) {
+        auto it = std::next(live.begin(), std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(random));
+        const Point2 p = lattice_point(random);
+        bool taken = false;
+        for (const auto& [k, q] : live) taken |= k != it->first && q == p;
+        const EditResult r = tin.move({it->first, p, 2.0, 0});
+        ASSERT_EQ(bool(r), !taken);
+        if (r) it->second = p;
+      } else {
+        const std::uint64_t target =
+            std::uniform_int_distribution<std::uint64_t>(tin.oldest_version(), tin.newest_version())(random);
+        ASSERT_TRUE(tin.restore(target));
+        live = live_at_version.at(target);
+      }
+      if (tin.version() == tin.newest_version()) {
+        // Versions after the current one were dropped by a new edit.
+        for (auto it = live_at_version.upper_bound(tin.version()); it != live_at_version.end();)
+          it = live_at_version.erase(it);
+      }
+      live_at_version[tin.version()] = live;
+      ASSERT_EQ(tin.size(), live.size());
+      for (const auto& [key, p] : live) {
+        ASSERT_FALSE(tin.vertex_of(key).is_none()) << key;
+        ASSERT_EQ(tin.triangulation().point(tin.vertex_of(key)), p);
+      }
+      std::vector<Point2> points;
+      for (const auto& [key, p] : live) points.push_back(p);
+      const auto expected = fresh_triangles(points);
+      ASSERT_EQ(triangles_of(tin.triangulation()), expected) << "step " << step;
+      ASSERT_EQ(triangles_of(tin.triangulation(), mirror), expected) << "step " << step;
+      ASSERT_EQ(mirror.size(), tin.triangulation().finite_triangle_count());
+    }
+    EXPECT_TRUE(tin.triangulation().validate().ok);
+  }
+}
+
+TEST(EditableTin, MoveIsOneVersionAndUndoBringsTheOldPointBack) {
+  EditableTin tin;
+  tin.add({"a", {0, 0}, 1, 0});
+  tin.add({"b", {1, 0}, 1, 1});
+  tin.add({"c", {0, 1}, 1, 2});
+  const std::uint64_t before = tin.version();
+  ASSERT_TRUE(tin.move({"c", {0, 1}, 5, 7}));  // Only the elevation changes.
+  EXPECT_EQ(tin.version(), before + 1);
+  EXPECT_EQ(tin.triangulation().elevation(tin.vertex_of("c")), 5);
+  EXPECT_EQ(tin.row_of(tin.vertex_of("c")), 7u);
+  ASSERT_TRUE(tin.undo());
+  EXPECT_EQ(tin.triangulation().elevation(tin.vertex_of("c")), 1);
+  EXPECT_EQ(tin.row_of(tin.vertex_of("c")), 2u);
+  const EditResult clash = tin.move({"c", {1, 0}, 0, 3});
+  EXPECT_EQ(clash.status, EditStatus::point_exists);
+  EXPECT_EQ(clash.other_key, "b");
+  EXPECT_EQ(tin.version(), before);  // A refused edit makes no version.
+  EXPECT_EQ(tin.remove("zz").status, EditStatus::unknown_key);
+  EXPECT_EQ(tin.add({"a", {9, 9}, 0, 0}).status, EditStatus::key_exists);
+}
+
+TEST(EditableTin, HistoryIsBoundedByTheCoresVersions) {
+  EditableTin tin({.max_versions = 5});
+  for (int i = 0; i < 20; ++i) tin.add({std::to_string(i), {double(i), double(i * i % 7)}, 0, 0});
+  EXPECT_EQ(tin.newest_version(), 20u);
+  EXPECT_GE(tin.oldest_version(), 15u);
+  EXPECT_TRUE(tin.restore(tin.oldest_version()));
+  EXPECT_FALSE(tin.restore(tin.oldest_version() - 1));
+}
+
+TEST(PointSetSync, ReplacedPointSetsGiveWhatAFreshBuildGives) {
+  EditableTin tin({.locate = LocateMethod::history_dag});
+  MeshMirror mirror;
+  tin.set_update_observer(&observe, &mirror);
+  PointSetSync sync(tin, /*rebuild_fraction=*/0.5);
+  std::mt19937_64 random(5);
+  std::vector<KeyedPoint> set;
+  for (int i = 0; i < 60; ++i) set.push_back({"k" + std::to_string(i), lattice_point(random), 0.0, 0});
+  int next_key = 60;
+  std::size_t incremental = 0;
+  for (int round = 0; round < 150; ++round) {
+    for (std::size_t i = 0; i < set.size(); ++i) set[i].row = i;
+    ASSERT_EQ(PointSetSync::find_problem(set), "");
+    const SyncReport report = sync.sync(set);
+    incremental += !report.rebuilt;
+    // Keep-first: the points that are not the first at their (x, y) wait.
+    std::vector<Point2> distinct;
+    std::set<std::pair<double, double>> seen;
+    for (const KeyedPoint& p : set)
+      if (seen.insert({p.xy.x, p.xy.y}).second) {
+        distinct.push_back(p.xy);
+        ASSERT_FALSE(tin.vertex_of(p.key).is_none()) << "round " << round << " " << p.key;
+      }
+    ASSERT_EQ(tin.size(), distinct.size());
+    ASSERT_EQ(sync.waiting_count(), set.size() - distinct.size());
+    ASSERT_EQ(triangles_of(tin.triangulation(), mirror), fresh_triangles(distinct)) << "round " << round;
+    // The next set: a few points removed, moved (some onto others) and added.
+    const int edits = std::uniform_int_distribution<int>(1, 4)(random);
+    for (int e = 0; e < edits; ++e) {
+      const int kind = std::uniform_int_distribution<int>(0, 2)(random);
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, set.size() - 1)(random);
+      if (kind == 0 && set.size() > 10) set.erase(set.begin() + at);
+      else if (kind == 1) set[at].xy = lattice_point(random), set[at].z += 1;
+      else set.insert(set.begin() + at, {"k" + std::to_string(next_key++), lattice_point(random), 0.0, 0});
+    }
+  }
+  EXPECT_GT(incremental, 140u);  // Small edits are applied, not rebuilt.
+  EXPECT_TRUE(tin.triangulation().validate().ok);
+}
+
+TEST(PointSetSync, FindsDuplicateIdsAndNonFinitePoints) {
+  std::vector<KeyedPoint> set{{"a", {0, 0}, 0, 0}, {"b", {1, 0}, 0, 1}, {"a", {0, 1}, 0, 2}};
+  EXPECT_EQ(PointSetSync::find_problem(set), "id 'a' is used by points 0 and 2");
+  set[2].key = "c";
+  set[1].z = std::nan("");
+  EXPECT_EQ(PointSetSync::find_problem(set), "point 1 has a non-finite coordinate or elevation");
+}
+
+TEST(EditScript, ParsesAndReportsLinesExactly) {
+  const auto commands = parse_edit_script("add 7 1 2 3\n# a comment\n  remove 7  \nmove 8 1 1 1\nundo\nredo 2\n");
+  ASSERT_EQ(commands.size(), 5u);
+  EXPECT_EQ(commands[1].line, 3u);
+  EXPECT_EQ(commands[1].text, "remove 7");
+  EXPECT_EQ(commands[4].steps, 2u);
+  auto message = [](const std::string& text) {
+    try {
+      parse_edit_script(text);
+    } catch (const EditScriptError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("add 1 2 3\n"), "1: expected 'add ID X Y Z' in 'add 1 2 3'");
+  EXPECT_EQ(message("\nadd 1 x 3 4"), "2: x 'x' is not a number in 'add 1 x 3 4'");
+  EXPECT_EQ(message("move 1 1 nan 4"), "1: y 'nan' is not finite in 'move 1 1 nan 4'");
+  EXPECT_EQ(message("undo 0"), "1: the step count '0' is not a positive whole number in 'undo 0'");
+  EXPECT_EQ(message("drop 3"), "1: unknown command 'drop' (add, remove, move, undo, redo) in 'drop 3'");
+}
+
+TEST(EditScript, AppliesAndStopsAtTheFirstBadLine) {
+  EditableTin tin;
+  apply_edit_script(tin, parse_edit_script("add a 0 0 1\nadd b 1 0 1\nadd c 0 1 1\nmove c 1 1 2\nundo\n"));
+  EXPECT_EQ(tin.version(), 3u);
+  auto message = [&](const std::string& text) {
+    try {
+      apply_edit_script(tin, parse_edit_script(text));
+    } catch (const EditScriptError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("add a 5 5 5"), "1: duplicate id 'a' in 'add a 5 5 5'");
+  EXPECT_EQ(message("add d 0 0 5"), "1: the point is already in the TIN as id 'a' in 'add d 0 0 5'");
+  EXPECT_EQ(message("remove zz"), "1: unknown id 'zz' in 'remove zz'");
+  EXPECT_EQ(message("redo 2"), "1: cannot redo 2 versions, only 1 to redo in 'redo 2'");
+  EXPECT_EQ(message("undo 9"), "1: cannot undo 9 versions, only 3 to undo in 'undo 9'");
+}
+
+TEST(TerrainAttributes, SlopeAndAspectOfKnownPlanes) {
+  // z = x: rises to the east, so it faces west; 45 degrees.
+  const auto east = slope_aspect({Point2{0, 0}, Point2{1, 0}, Point2{0, 1}}, {0, 1, 0});
+  EXPECT_DOUBLE_EQ(east.slope_degrees, 45.0);
+  EXPECT_DOUBLE_EQ(east.aspect_degrees, 270.0);
+  // z = -2y: falls to the north.
+  const auto north = slope_aspect({Point2{0, 0}, Point2{1, 0}, Point2{0, 1}}, {0, 0, -2});
+  EXPECT_NEAR(north.aspect_degrees, 0.0, 1e-12);
+  EXPECT_NEAR(north.slope_degrees, std::atan(2.0) * 180 / std::acos(-1.0), 1e-12);
+  const auto flat = slope_aspect({Point2{0, 0}, Point2{1, 0}, Point2{0, 1}}, {3, 3, 3});
+  EXPECT_EQ(flat.slope_degrees, 0.0);
+  EXPECT_TRUE(std::isnan(flat.aspect_degrees));
+}
+
+}  // namespace
+}  // namespace tin::editing
+
+namespace tin {
+namespace {
+
+// Caught by the editing layer: a refused insertion (a duplicate point) after
+// an undo used to drop the redo line although it changed nothing.
+TEST(Journal, ARefusedInsertionKeepsTheRedoLine) {
+  Triangulation tin;
+  tin.insert({0, 0});
+  tin.insert({1, 0});
+  tin.insert({0, 1});
+  ASSERT_TRUE(tin.undo());
+  EXPECT_FALSE(tin.insert({0, 0}).inserted);
+  EXPECT_EQ(tin.newest_version(), 3u);
+  ASSERT_TRUE(tin.redo());
+  EXPECT_EQ(tin.vertex_count(), 3u);
+  EXPECT_TRUE(tin.insert({2, 2}).inserted);  // A real change does drop it.
+  ASSERT_TRUE(tin.undo(2));
+  EXPECT_EQ(tin.newest_version(), 4u);
+  EXPECT_TRUE(tin.insert({5, 5}).inserted);
+  EXPECT_EQ(tin.newest_version(), 3u);
+}
+
+}  // namespace
+}  // namespace tin
