@@ -40,6 +40,11 @@ endif()
 if(TIN_BUILD_PLUGIN)
   # The plugin is a shared library that links the static core.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # ParaView 5.11 and its own VTK 9.2 (plugin/CMakeLists.txt says why).
+  # Without components its config asks for Qt5, which a headless build does
+  # not need. Only Debian's python sees /usr/lib/python3/dist-packages.
+  set(Python3_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "The Python that ParaView's CMake config uses")
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
 endif()
 
 add_subdirectory(core)

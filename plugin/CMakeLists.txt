@@ -4,11 +4,8 @@
 # together, so the project uses one VTK. ParaView's CMake package also
 # provides VTK's module functions (vtk_module_scan/_build).
 #
-# Components: without them ParaView's config asks for Qt5, which a headless
-# build does not need.
-# Only Debian's python sees /usr/lib/python3/dist-packages, where ParaView's is.
-set(Python3_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "The Python that ParaView's CMake config uses")
-find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
+# find_package(ParaView) is in the top-level CMakeLists.txt, so that the
+# tests see VTK's targets too.
 include(GNUInstallDirs)
 # A plugin is a shared library that ParaView loads, and so is its module.
 set(BUILD_SHARED_LIBS ON)

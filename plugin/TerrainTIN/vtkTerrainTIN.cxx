@@ -1,5 +1,6 @@
 #include "vtkTerrainTIN.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -433,17 +434,12 @@ int vtkTerrainTIN::RequestData(
 
   const std::string configuration = this->ElevationArrayName + '\n' + this->IdArrayName + '\n' +
     std::to_string(this->LocateMethod) + std::to_string(this->Reorganize) +
-    std::to_string(this->DuplicatePolicy) + '\n' + std::to_string(this->MaxVersions);
+    std::to_string(this->DuplicatePolicy) + std::to_string(this->ComputeSlopeAspect) + '\n' +
+    std::to_string(this->MaxVersions);
   const bool rebuild = !in.Built() || configuration != in.Configuration;
   auto fail = [&](const std::string& message) {
     vtkErrorMacro(<< message);
-    if (in.Built())
-    {
-      in.FlushCells(this->ComputeSlopeAspect); // The previous TIN stays the output.
-      output->SetPoints(in.RowPoints);
-      output->GetPointData()->ShallowCopy(in.RowData);
-      output->SetPolys(in.Cells);
-    }
+    this->WriteOutput(output); // The previous TIN stays the output.
     return 0;
   };
 
@@ -491,10 +487,19 @@ int vtkTerrainTIN::RequestData(
 
   if (this->EditScript != in.AppliedScript)
   {
+    // Lines appended to the script applied last apply on their own; any
+    // other change applies the whole script.
+    std::size_t appliedLines = 0;
+    if (!in.AppliedScript.empty() && in.AppliedScript.back() == '\n' &&
+      this->EditScript.compare(0, in.AppliedScript.size(), in.AppliedScript) == 0)
+    {
+      appliedLines = static_cast<std::size_t>(std::count(in.AppliedScript.begin(), in.AppliedScript.end(), '\n'));
+    }
     in.AppliedScript = this->EditScript;
     try
     {
-      const auto commands = tin::editing::parse_edit_script(this->EditScript);
+      auto commands = tin::editing::parse_edit_script(this->EditScript);
+      std::erase_if(commands, [&](const tin::editing::EditCommand& c) { return c.line <= appliedLines; });
       const vtkIdType before = in.Tin->version();
       try
       {
@@ -516,6 +521,20 @@ int vtkTerrainTIN::RequestData(
     }
   }
 
+  this->WriteOutput(output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+// The TIN as the output: the rows, the cells (only those the edits touched
+// are rewritten), the slope and aspect, and the statistics.
+void vtkTerrainTIN::WriteOutput(vtkPolyData* output)
+{
+  Internals& in = *this->Internal;
+  if (!in.Built())
+  {
+    return;
+  }
   in.FlushCells(this->ComputeSlopeAspect);
   output->SetPoints(in.RowPoints);
   output->GetPointData()->ShallowCopy(in.RowData);
@@ -551,8 +570,6 @@ int vtkTerrainTIN::RequestData(
   operation->SetName("TIN_LastOperation");
   operation->InsertNextValue(in.LastOperation);
   field->AddArray(operation);
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 namespace

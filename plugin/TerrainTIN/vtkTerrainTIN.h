@@ -41,6 +41,8 @@
 #include <string>
 
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkPolyData;
 #include "vtkTerrainTINModule.h"  // For export macro
 
 class VTKTERRAINTIN_EXPORT vtkTerrainTIN : public vtkPolyDataAlgorithm
@@ -186,6 +188,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void WriteOutput(vtkPolyData* output);
 
 private:
   vtkTerrainTIN(const vtkTerrainTIN&) = delete;
