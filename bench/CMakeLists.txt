@@ -32,3 +32,10 @@ add_custom_target(bench-smoke
 # restore() against CGAL's remove/insert (plain and with the hierarchy).
 add_executable(tin-bench-dynamic bench_dynamic.cpp)
 target_link_libraries(tin-bench-dynamic PRIVATE tin_core CGAL::CGAL)
+
+# tin-bench-plugin: the VTK filter against vtkDelaunay2D, and edit latency.
+if(TIN_BUILD_PLUGIN)
+  add_executable(tin-bench-plugin bench_plugin.cpp)
+  target_link_libraries(tin-bench-plugin PRIVATE TerrainTIN::vtkTerrainTIN VTK::CommonCore VTK::CommonDataModel
+                                                 VTK::FiltersCore)
+endif()

@@ -6,6 +6,7 @@ add_library(tin_editing
   src/point_set_sync.cpp
   src/edit_script.cpp
   src/terrain_attributes.cpp
+  src/repeats.cpp
 )
 target_include_directories(tin_editing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tin_editing PUBLIC tin_core)

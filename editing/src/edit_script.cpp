@@ -98,7 +98,7 @@ ScriptCounts apply_edit_script(EditableTin& tin, const std::vector<EditCommand>&
         const EditResult r = add ? tin.add(point) : tin.move(point);
         if (r.status == EditStatus::key_exists) fail("duplicate id '" + command.id + "'");
         if (r.status == EditStatus::unknown_key) fail("unknown id '" + command.id + "'");
-        if (r.status == EditStatus::point_exists) fail("the point is already in the TIN as id '" + r.other_key + "'");
+        if (r.status == EditStatus::point_exists) fail("the point is already in the TIN as id '" + r.other_key.str() + "'");
         ++(add ? counts.adds : counts.moves);
         break;
       }

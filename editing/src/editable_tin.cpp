@@ -19,7 +19,7 @@ EditableTin::EditableTin(Options options)
 std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
   tin_ = Triangulation(options_);
   vertex_of_key_.clear();
-  vertex_of_key_.reserve(points.size());
+  key_index_ready_ = false;
   key_of_vertex_.clear();
   row_of_vertex_.clear();
   std::vector<Point2> xy(points.size());
@@ -34,10 +34,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
   key_of_vertex_.resize(tin_.vertex_slot_count());
   row_of_vertex_.resize(tin_.vertex_slot_count());
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (!repeated[i]) {
-      name_vertex(batch.vertex_of_input[i], points[i]);
-      vertex_of_key_.emplace(points[i].key, batch.vertex_of_input[i]);
-    }
+    if (!repeated[i]) name_vertex(batch.vertex_of_input[i], points[i]);
   versions_.clear();
   versions_.push_back({tin_.version(), {}});
   first_version_ = 0;
@@ -56,12 +53,22 @@ void EditableTin::name_vertex(VertexId v, const KeyedPoint& point) {
   row_of_vertex_[v.value()] = point.row;
 }
 
-VertexId EditableTin::vertex_of(const std::string& key) const {
+void EditableTin::ensure_key_index() const {
+  if (key_index_ready_) return;
+  vertex_of_key_.reserve(tin_.vertex_count());
+  for (std::uint32_t v = 0; v < key_of_vertex_.size(); ++v)
+    if (tin_.is_live(VertexId(v))) vertex_of_key_.emplace(key_of_vertex_[v], VertexId(v));
+  key_index_ready_ = true;
+}
+
+VertexId EditableTin::vertex_of(const PointKey& key) const {
+  ensure_key_index();
   const auto it = vertex_of_key_.find(key);
   return it == vertex_of_key_.end() ? VertexId::none() : it->second;
 }
 
-void EditableTin::set_key(const std::string& key, VertexId v) {
+void EditableTin::set_key(const PointKey& key, VertexId v) {
+  ensure_key_index();
   if (v.is_none())
     vertex_of_key_.erase(key);
   else
@@ -136,7 +143,7 @@ EditResult EditableTin::add(const KeyedPoint& point) {
   return result;
 }
 
-EditResult EditableTin::remove(const std::string& key) {
+EditResult EditableTin::remove(const PointKey& key) {
   EditResult result;
   const VertexId v = vertex_of(key);
   if (v.is_none()) {

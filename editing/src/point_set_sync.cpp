@@ -1,5 +1,7 @@
 #include "tin_editing/point_set_sync.hpp"
 
+#include "tin_editing/repeats.hpp"
+
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -8,15 +10,12 @@
 namespace tin::editing {
 
 std::string PointSetSync::find_problem(std::span<const KeyedPoint> points) {
-  std::unordered_map<std::string_view, std::uint64_t> row_of_key;
-  row_of_key.reserve(points.size());
-  for (const KeyedPoint& p : points) {
+  for (const KeyedPoint& p : points)
     if (!std::isfinite(p.xy.x) || !std::isfinite(p.xy.y) || !std::isfinite(p.z))
       return "point " + std::to_string(p.row) + " has a non-finite coordinate or elevation";
-    const auto [it, fresh] = row_of_key.emplace(p.key, p.row);
-    if (!fresh)
-      return "id '" + p.key + "' is used by points " + std::to_string(it->second) + " and " + std::to_string(p.row);
-  }
+  if (const auto repeat = first_repeated_key(points))
+    return "id '" + points[repeat->first].key.str() + "' is used by points " + std::to_string(points[repeat->first].row) +
+           " and " + std::to_string(points[repeat->second].row);
   return {};
 }
 
@@ -27,13 +26,20 @@ SyncReport PointSetSync::rebuild(std::span<const KeyedPoint> points) {
   const std::vector<std::size_t> duplicates = tin_.load(points);
   previous_.clear();
   waiting_.clear();
-  previous_.reserve(points.size());
-  for (const KeyedPoint& p : points) previous_.emplace(p.key, Remembered{p.xy, p.z, p.row});
+  loaded_.assign(points.begin(), points.end());
   for (std::size_t i : duplicates) waiting_.emplace(points[i].key, Remembered{points[i].xy, points[i].z, points[i].row});
   report.added = points.size() - duplicates.size();
   report.waiting_duplicates = waiting_.size();
   synced_ = true;
   return report;
+}
+
+void PointSetSync::remember_loaded_set() {
+  if (loaded_.empty()) return;
+  previous_.reserve(loaded_.size());
+  for (const KeyedPoint& p : loaded_) previous_.emplace(p.key, Remembered{p.xy, p.z, p.row});
+  loaded_.clear();
+  loaded_.shrink_to_fit();
 }
 
 KeyedPoint PointSetSync::with_assigned_row(const KeyedPoint& point) const {
@@ -54,7 +60,7 @@ void PointSetSync::place(const KeyedPoint& point, SyncReport& report) {
   if (r.status == EditStatus::point_exists) {
     const auto holder = previous_.find(r.other_key);
     if (holder != previous_.end() && holder->first != point.key && holder->second.row > point.row) {
-      const std::string holder_key = holder->first;
+      const PointKey holder_key = holder->first;
       tin_.remove(holder_key);
       waiting_.emplace(holder_key, holder->second);
       if (tin_.add(with_assigned_row(point))) {
@@ -70,13 +76,13 @@ void PointSetSync::place(const KeyedPoint& point, SyncReport& report) {
 // row takes its place.
 void PointSetSync::promote_waiting_at(Point2 xy, SyncReport& report) {
   if (waiting_.empty()) return;
-  const std::string* best = nullptr;
+  const PointKey* best = nullptr;
   std::uint64_t best_row = std::numeric_limits<std::uint64_t>::max();
   // Waiting points are the set's exact duplicates: few, so a scan is cheap.
   for (const auto& [key, w] : waiting_)
     if (w.xy == xy && w.row < best_row) best = &key, best_row = w.row;
   if (!best) return;
-  const std::string key = *best;
+  const PointKey key = *best;
   const Remembered w = waiting_.at(key);
   waiting_.erase(key);
   if (tin_.add(with_assigned_row({key, w.xy, w.z, w.row})))
@@ -87,6 +93,7 @@ void PointSetSync::promote_waiting_at(Point2 xy, SyncReport& report) {
 
 SyncReport PointSetSync::sync(std::span<const KeyedPoint> points) {
   if (!synced_) return rebuild(points);
+  remember_loaded_set();
 
   // What changed, by key; the rows of unchanged points are brought up to date.
   std::vector<const KeyedPoint*> appeared, changed;
@@ -106,13 +113,13 @@ SyncReport PointSetSync::sync(std::span<const KeyedPoint> points) {
       if (const auto w = waiting_.find(p.key); w != waiting_.end()) w->second.row = p.row;
     }
   }
-  std::vector<std::string> gone;
+  std::vector<PointKey> gone;
   if (kept < previous_.size()) {
     std::unordered_set<std::string_view> present;
     present.reserve(points.size());
-    for (const KeyedPoint& p : points) present.insert(p.key);
+    for (const KeyedPoint& p : points) present.insert(p.key.view());
     for (const auto& [key, remembered] : previous_)
-      if (!present.count(key)) gone.push_back(key);
+      if (!present.count(key.view())) gone.push_back(key);
   }
 
   const std::size_t edits = appeared.size() + changed.size() + gone.size();
@@ -120,7 +127,7 @@ SyncReport PointSetSync::sync(std::span<const KeyedPoint> points) {
 
   SyncReport report;
   tin_.begin_batch();
-  for (const std::string& key : gone) {
+  for (const PointKey& key : gone) {
     const Remembered old = previous_.at(key);
     previous_.erase(key);
     if (waiting_.erase(key)) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -30,6 +31,7 @@
 #include "tin_editing/editable_tin.hpp"
 #include "tin_editing/mesh_mirror.hpp"
 #include "tin_editing/point_set_sync.hpp"
+#include "tin_editing/repeats.hpp"
 #include "tin_editing/terrain_attributes.hpp"
 
 namespace
@@ -55,34 +57,65 @@ struct ViewedBuffer
 // The key of a point identified by its coordinates: the bytes of x and y,
 // then the occurrence number for repeats, so that every point has a key and
 // repeated points become keep-first duplicates.
-std::string CoordinateKey(double x, double y, std::size_t occurrence)
+tin::editing::PointKey CoordinateKey(double x, double y, std::uint32_t occurrence)
 {
-  std::string key(2 * sizeof(double), '\0');
-  std::memcpy(key.data(), &x, sizeof x);
-  std::memcpy(key.data() + sizeof x, &y, sizeof y);
+  char key[2 * sizeof(double) + 12];
+  std::memcpy(key, &x, sizeof x);
+  std::memcpy(key + sizeof x, &y, sizeof y);
+  std::size_t size = 2 * sizeof(double);
   if (occurrence > 0)
   {
-    key += '#';
-    key += std::to_string(occurrence);
+    key[size++] = '#';
+    size = std::to_chars(key + size, key + sizeof key, occurrence).ptr - key;
   }
-  return key;
+  return tin::editing::PointKey(std::string_view(key, size));
 }
 
-std::string IdKey(vtkAbstractArray* ids, vtkIdType i)
+// The keys of an id array: strings as they are, numbers in their shortest
+// decimal form (integers exactly, whatever their width).
+class IdKeys
 {
-  if (auto* strings = vtkStringArray::SafeDownCast(ids))
+public:
+  explicit IdKeys(vtkAbstractArray* ids)
+    : Strings(vtkStringArray::SafeDownCast(ids))
+    , Numbers(vtkDataArray::SafeDownCast(ids))
   {
-    return strings->GetValue(i);
   }
-  auto* numbers = vtkDataArray::SafeDownCast(ids);
-  if (numbers->GetDataType() == VTK_FLOAT || numbers->GetDataType() == VTK_DOUBLE)
+  bool Usable() const { return this->Strings || this->Numbers; }
+  tin::editing::PointKey operator()(vtkIdType i) const
   {
+    if (this->Strings)
+    {
+      return tin::editing::PointKey(this->Strings->GetValue(i));
+    }
     char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, numbers->GetComponent(i, 0)).ptr;
-    return std::string(text, end);
+    char* end = text;
+    const vtkIdType at = i * this->Numbers->GetNumberOfComponents();
+    switch (this->Numbers->GetDataType())
+    {
+      vtkTemplateMacro(end = Format(text, static_cast<const VTK_TT*>(this->Numbers->GetVoidPointer(0))[at]));
+      default:
+        end = Format(text, this->Numbers->GetComponent(i, 0));
+    }
+    return tin::editing::PointKey(std::string_view(text, end - text));
   }
-  return ids->GetVariantValue(i).ToString();
-}
+
+private:
+  template <class T>
+  static char* Format(char (&text)[32], T value)
+  {
+    if constexpr (std::is_floating_point_v<T>)
+    {
+      return std::to_chars(text, text + sizeof text, static_cast<double>(value)).ptr;
+    }
+    else
+    {
+      return std::to_chars(text, text + sizeof text, value).ptr;
+    }
+  }
+  vtkStringArray* Strings;
+  vtkDataArray* Numbers;
+};
 
 } // namespace
 
@@ -345,7 +378,7 @@ InputPoints ReadInput(vtkPointSet* input, const std::string& idName, const std::
   if (!idName.empty())
   {
     ids = input->GetPointData()->GetAbstractArray(idName.c_str());
-    if (!ids || (!vtkStringArray::SafeDownCast(ids) && !vtkDataArray::SafeDownCast(ids)))
+    if (!ids || !IdKeys(ids).Usable())
     {
       result.problem = "the input has no point array '" + idName + "' for the ids";
       return result;
@@ -360,39 +393,59 @@ InputPoints ReadInput(vtkPointSet* input, const std::string& idName, const std::
       return result;
     }
   }
-  result.points.resize(n);
-  std::unordered_map<std::string, std::size_t> occurrences;
-  std::unordered_map<std::string, vtkIdType> first_at_xy;
+  std::vector<tin::Point2> xy(n);
+  std::vector<double> z(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     double p[3];
     input->GetPoint(i, p);
-    KeyedPoint& point = result.points[i];
-    point.xy = { p[0], p[1] };
-    point.z = elevation ? elevation->GetComponent(i, 0) : p[2];
-    point.row = static_cast<std::uint64_t>(i);
-    if (ids)
+    xy[i] = { p[0], p[1] };
+    z[i] = elevation ? elevation->GetComponent(i, 0) : p[2];
+  }
+  const std::vector<std::uint32_t> occurrence = tin::editing::occurrence_numbers(xy);
+  if (duplicatesAreErrors)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
     {
-      point.key = IdKey(ids, i);
-    }
-    else
-    {
-      const std::string xy = CoordinateKey(p[0], p[1], 0);
-      const std::size_t occurrence = occurrences[xy]++;
-      point.key = occurrence == 0 ? xy : CoordinateKey(p[0], p[1], occurrence);
-    }
-    if (duplicatesAreErrors)
-    {
-      const auto [it, fresh] = first_at_xy.emplace(CoordinateKey(p[0], p[1], 0), i);
-      if (!fresh)
+      if (occurrence[i] > 0)
       {
-        result.problem = "points " + std::to_string(it->second) + " and " + std::to_string(i) +
+        vtkIdType first = 0;
+        while (!(xy[first] == xy[i]))
+        {
+          ++first;
+        }
+        result.problem = "points " + std::to_string(first) + " and " + std::to_string(i) +
           " have the same x and y (DuplicatePolicy is error)";
         return result;
       }
     }
   }
-  result.problem = tin::editing::PointSetSync::find_problem(result.points);
+  const IdKeys idKeys(ids);
+  result.points.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    KeyedPoint& point = result.points[i];
+    point.xy = xy[i];
+    point.z = z[i];
+    point.row = static_cast<std::uint64_t>(i);
+    point.key = ids ? idKeys(i) : CoordinateKey(xy[i].x, xy[i].y, occurrence[i]);
+  }
+  if (ids)
+  {
+    result.problem = tin::editing::PointSetSync::find_problem(result.points);
+  }
+  else
+  {
+    // Coordinate keys are unique by construction; only finiteness is left.
+    for (const KeyedPoint& p : result.points)
+    {
+      if (!std::isfinite(p.xy.x) || !std::isfinite(p.xy.y) || !std::isfinite(p.z))
+      {
+        result.problem = "point " + std::to_string(p.row) + " has a non-finite coordinate or elevation";
+        break;
+      }
+    }
+  }
   return result;
 }
 } // namespace
@@ -536,6 +589,7 @@ void vtkTerrainTIN::WriteOutput(vtkPolyData* output)
     return;
   }
   in.FlushCells(this->ComputeSlopeAspect);
+  in.RowPoints->Modified(); // Rows may have been appended since the last output.
   output->SetPoints(in.RowPoints);
   output->GetPointData()->ShallowCopy(in.RowData);
   output->SetPolys(in.Cells);
@@ -598,7 +652,7 @@ bool vtkTerrainTIN::AddPoint(const char* id, double x, double y, double z)
     vtkErrorMacro("AddPoint: an id and finite coordinates are needed");
     return false;
   }
-  if (!in.Tin->vertex_of(id).is_none())
+  if (!in.Tin->vertex_of(tin::editing::PointKey(id)).is_none())
   {
     vtkErrorMacro("AddPoint: id '" << id << "' is in the TIN already");
     return false;

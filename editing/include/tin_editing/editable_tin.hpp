@@ -23,13 +23,14 @@
 #include <vector>
 
 #include "tin/triangulation.hpp"
+#include "tin_editing/point_key.hpp"
 
 namespace tin::editing {
 
 // One point of the user's: key, plane coordinates, elevation, and the row the
 // caller keeps it in (its index in a VTK array, a line of a file).
 struct KeyedPoint {
-  std::string key;
+  PointKey key;
   Point2 xy;
   double z = 0.0;
   std::uint64_t row = 0;
@@ -46,7 +47,7 @@ enum class EditStatus : std::uint8_t {
 struct EditResult {
   EditStatus status = EditStatus::done;
   VertexId vertex;      // The new vertex (done), or the vertex in the way (point_exists).
-  std::string other_key;  // point_exists: the key of the point in the way.
+  PointKey other_key;  // point_exists: the key of the point in the way.
   explicit operator bool() const { return status == EditStatus::done; }
 };
 
@@ -65,7 +66,7 @@ class EditableTin {
 
   // --- Edits: each is one version -----------------------------------------
   EditResult add(const KeyedPoint& point);
-  EditResult remove(const std::string& key);
+  EditResult remove(const PointKey& key);
   // A correction of a surveyed point: new coordinates and elevation (and row)
   // for the same key, as one version.
   EditResult move(const KeyedPoint& point);
@@ -87,8 +88,8 @@ class EditableTin {
   const Triangulation& triangulation() const { return tin_; }
   std::size_t size() const { return tin_.vertex_count(); }
   // The live vertex the key names, or none.
-  VertexId vertex_of(const std::string& key) const;
-  const std::string& key_of(VertexId v) const { return key_of_vertex_[v.value()]; }
+  VertexId vertex_of(const PointKey& key) const;
+  const PointKey& key_of(VertexId v) const { return key_of_vertex_[v.value()]; }
   std::uint64_t row_of(VertexId v) const { return row_of_vertex_[v.value()]; }
   // The finite triangles each core update of the last call destroyed and
   // created are handed to this observer (a MeshMirror), update by update, so
@@ -101,7 +102,7 @@ class EditableTin {
 
  private:
   struct KeyChange {
-    std::string key;
+    PointKey key;
     VertexId before;  // none: the key named no live point.
     VertexId after;
   };
@@ -118,13 +119,17 @@ class EditableTin {
   }
   void open_version();
   void close_version();
-  void set_key(const std::string& key, VertexId v);
+  void set_key(const PointKey& key, VertexId v);
+  void ensure_key_index() const;
   void name_vertex(VertexId v, const KeyedPoint& point);
 
   Options options_;  // Before tin_, which is made from it.
   Triangulation tin_;
-  std::unordered_map<std::string, VertexId> vertex_of_key_;  // Live vertices only.
-  std::vector<std::string> key_of_vertex_;                   // By handle, kept after removal.
+  // Live vertices by key, built at the first look-up after a load (a batch
+  // build that is never edited by key needs none).
+  mutable std::unordered_map<PointKey, VertexId, PointKeyHash> vertex_of_key_;
+  mutable bool key_index_ready_ = true;
+  std::vector<PointKey> key_of_vertex_;  // By handle, kept after removal.
   std::vector<std::uint64_t> row_of_vertex_;
   // versions_[k] is editor version first_version_ + k; the changes of
   // versions_[0] are never replayed (it is where the kept history starts).

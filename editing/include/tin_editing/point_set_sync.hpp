@@ -54,6 +54,7 @@ class PointSetSync {
   // Forgets the previous point set: the next sync loads from scratch.
   void reset() {
     previous_.clear();
+    loaded_.clear();
     waiting_.clear();
     synced_ = false;
   }
@@ -69,7 +70,7 @@ class PointSetSync {
 
   // The points of the set that wait behind a duplicate, by key.
   std::size_t waiting_count() const { return waiting_.size(); }
-  bool is_waiting(const std::string& key) const { return waiting_.count(key) > 0; }
+  bool is_waiting(const PointKey& key) const { return waiting_.count(key) > 0; }
 
  private:
   struct Remembered {
@@ -87,8 +88,14 @@ class PointSetSync {
   EditableTin& tin_;
   double rebuild_fraction_;
   bool synced_ = false;
-  std::unordered_map<std::string, Remembered> previous_;  // The last point set, by key.
-  std::unordered_map<std::string, Remembered> waiting_;   // Its keys that are not in the TIN.
+  void remember_loaded_set();
+
+  // The last point set, by key. After a build it is kept as the list it came
+  // in (loaded_) and indexed at the next sync, so that a set that is built
+  // and never changed pays for no index.
+  std::unordered_map<PointKey, Remembered, PointKeyHash> previous_;
+  std::vector<KeyedPoint> loaded_;
+  std::unordered_map<PointKey, Remembered, PointKeyHash> waiting_;  // Its keys that are not in the TIN.
 };
 
 }  // namespace tin::editing
