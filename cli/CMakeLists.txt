@@ -4,6 +4,7 @@ add_executable(tin
   arguments.cpp
   command_options.cpp
   build_command.cpp
+  geographic_options.cpp
   replay_command.cpp
   edit_script.cpp
   mesh_export.cpp

@@ -8,6 +8,7 @@
 #include "arguments.hpp"
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "geographic_options.hpp"
 #include "json_writer.hpp"
 #include "mesh_export.hpp"
 #include "tin/triangulation.hpp"
@@ -29,6 +30,9 @@ const char* const kBuildUsage =
     "  --seed N           seed of the random orders (default 1)\n"
     "  --duplicates POLICY  keep-first (default: keep the first, report the others) or error\n"
     "  --stats            print statistics as one JSON object on stdout\n";
+
+// The usage with the coordinate-frame options.
+std::string build_usage() { return std::string(kBuildUsage) + kGeographicUsage; }
 
 namespace {
 
@@ -57,14 +61,17 @@ const char* order_name(InsertionOrder order, LocateMethod method) {
 
 int build_command(const std::vector<std::string>& raw) {
   if (!raw.empty() && (raw[0] == "--help" || raw[0] == "-h")) {
-    std::fputs(kBuildUsage, stdout);
+    std::fputs(build_usage().c_str(), stdout);
     return 0;
   }
-  const Arguments args(raw, {"output", "locate", "order", "seed", "duplicates"}, {"stats"});
-  if (args.positional().size() != 1) throw UsageError(std::string("expected one INPUT file\n") + kBuildUsage);
+  const Arguments args(expand_optional_utm_zone(raw),
+                       with_geographic_valued_options({"output", "locate", "order", "seed", "duplicates"}),
+                       with_geographic_flags({"stats"}));
+  const GeographicOptions geographic = parse_geographic_options(args);
+  if (args.positional().size() != 1) throw UsageError("expected one INPUT file\n" + build_usage());
   const std::filesystem::path input = args.positional()[0];
   const auto output_arg = args.value("output");
-  if (!output_arg) throw UsageError(std::string("missing -o OUTPUT\n") + kBuildUsage);
+  if (!output_arg) throw UsageError("missing -o OUTPUT\n" + build_usage());
   const std::filesystem::path output = *output_arg;
   const std::string locate_name = args.value_or("locate", "dag");
   Options options;
@@ -84,6 +91,14 @@ int build_command(const std::vector<std::string>& raw) {
   std::vector<double> z(records.size());
   for (std::size_t i = 0; i < records.size(); ++i) xy[i] = {records[i].x, records[i].y}, z[i] = records[i].z;
   const double read_s = seconds_since(read_start);
+
+  // Geographic or normalized input: triangulate the frame's working coordinates.
+  const auto project_start = Clock::now();
+  const io::PointTable table = point_table_from_records(records);
+  const std::optional<io::FittedFrame> fitted = fit_frame(geographic, table, input.string());
+  if (fitted)
+    for (std::size_t i = 0; i < xy.size(); ++i) xy[i] = {fitted->working.x[i], fitted->working.y[i]};
+  const double project_s = seconds_since(project_start);
 
   const auto triangulate_start = Clock::now();
   Triangulation tin(options);
@@ -115,11 +130,14 @@ int build_command(const std::vector<std::string>& raw) {
   std::vector<bool> repeated(records.size(), false);
   for (const DuplicatePoint& d : batch.duplicates) repeated[d.input_index] = true;
   std::vector<VertexId> vertex_order;
+  std::vector<std::size_t> input_of_vertex;
   vertex_order.reserve(records.size() - batch.duplicates.size());
   for (std::size_t i = 0; i < records.size(); ++i)
-    if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]);
-  const io::Mesh mesh = export_mesh(tin, vertex_order);
+    if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]), input_of_vertex.push_back(i);
+  io::Mesh mesh = export_mesh(tin, vertex_order);
+  if (fitted) set_output_coordinates(mesh, input_of_vertex, table, geographic, fitted->frame, input.string());
   io::write_mesh(output, mesh.view(), format);
+  if (fitted) io::write_frame_file(frame_path_for(output), fitted->frame);
   const double write_s = seconds_since(write_start);
 
   std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
@@ -146,8 +164,10 @@ int build_command(const std::vector<std::string>& raw) {
         .field("dag_nodes", s.dag_nodes)
         .field("dag_depth", s.dag_depth)
         .field("read_s", read_s)
+        .field("project_s", project_s)
         .field("triangulate_s", triangulate_s)
         .field("write_s", write_s);
+    if (fitted) write_frame_json(json.key("frame"), fitted->frame);
     json.end_object();
   }
   return 0;

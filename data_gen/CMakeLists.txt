@@ -16,6 +16,7 @@ add_library(tin_datagen
   src/lidar_workload.cpp
   src/survey_workload.cpp
   src/clustered_workload.cpp
+  src/lonlat_workloads.cpp
   src/point_file_writer.cpp
 )
 target_include_directories(tin_datagen

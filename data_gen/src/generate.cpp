@@ -65,6 +65,10 @@ void generate(const GeneratorOptions& options, const PointSink& sink) {
     case Workload::lidar: return generate_lidar(options, sink);
     case Workload::survey: return generate_survey(options, sink);
     case Workload::clustered: return generate_clustered(options, sink);
+    case Workload::lonlat_grid: return generate_lonlat_grid(options, sink);
+    case Workload::lonlat_360: return generate_lonlat_360(options, sink);
+    case Workload::lonlat_antimeridian: return generate_lonlat_antimeridian(options, sink);
+    case Workload::lonlat_polar: return generate_lonlat_polar(options, sink);
   }
   throw std::invalid_argument("unknown workload");
 }

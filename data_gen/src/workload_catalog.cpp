@@ -32,6 +32,14 @@ constexpr std::array catalog{
                  terrain},
     WorkloadInfo{Workload::clustered, "clustered", "K Gaussian clusters of differing spread in the unit square",
                  flags(Parameter::clusters) | terrain},
+    WorkloadInfo{Workload::lonlat_grid, "lonlat-grid",
+                 "WGS84 lon/lat DEM lattice, lon [12, 18) lat [44, 50) (degrees, -180..180), z in metres", terrain},
+    WorkloadInfo{Workload::lonlat_360, "lonlat-360",
+                 "WGS84 lon/lat DEM lattice written 0..360: lon [200, 206) lat [18, 24), z in metres", terrain},
+    WorkloadInfo{Workload::lonlat_antimeridian, "lonlat-antimeridian",
+                 "WGS84 lon/lat DEM lattice across 180: lon 175..180, -180..-175, lat [-20, -12)", terrain},
+    WorkloadInfo{Workload::lonlat_polar, "lonlat-polar",
+                 "WGS84 lon/lat DEM lattice around the north pole: lon [-180, 180) lat [84, 89.5)", terrain},
 };
 
 }  // namespace

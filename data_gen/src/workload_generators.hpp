@@ -17,5 +17,9 @@ void generate_fractal(const GeneratorOptions& options, const PointSink& sink);
 void generate_lidar(const GeneratorOptions& options, const PointSink& sink);
 void generate_survey(const GeneratorOptions& options, const PointSink& sink);
 void generate_clustered(const GeneratorOptions& options, const PointSink& sink);
+void generate_lonlat_grid(const GeneratorOptions& options, const PointSink& sink);
+void generate_lonlat_360(const GeneratorOptions& options, const PointSink& sink);
+void generate_lonlat_antimeridian(const GeneratorOptions& options, const PointSink& sink);
+void generate_lonlat_polar(const GeneratorOptions& options, const PointSink& sink);
 
 }  // namespace tin::datagen

@@ -35,6 +35,11 @@ enum class Workload {
   lidar,          // Parallel scan lines with jitter and dropouts.
   survey,         // Traverses and dense breaklines.
   clustered,      // Gaussian clusters.
+  // WGS84 longitude/latitude lattices (degrees), for geographic input:
+  lonlat_grid,          // A region in the -180..180 convention.
+  lonlat_360,           // A region in the 0..360 convention.
+  lonlat_antimeridian,  // A region across the antimeridian (175..180, -180..-175).
+  lonlat_polar,         // The cap around the north pole (UPS).
 };
 
 // The tunable parameters, as flags, so that the catalogue can say which ones a
