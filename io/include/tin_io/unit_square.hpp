@@ -12,17 +12,23 @@
 // just as well, to coordinates below 0 or above 1.
 //
 // Why a power of two: multiplying by 2^k is exact (short of overflow and
-// underflow), so the only rounding is the subtraction of the origin. And when
-// the fitted coordinates are all >= 0, as with every projected CRS that has a
-// false origin (UTM, UPS, national grids), origin is rounded down to a multiple
-// of the unit in the last place of the largest coordinate; then the
-// subtraction is exact too, for every point of the fitted extent: forward is
-// exact and reverse(forward(p)) == p bit for bit. A scale of 1/side would
-// round every point (tests/test_geographic.cpp measures it: about 3 points in
-// 4 do not come back for UTM-sized coordinates). Coordinates that straddle 0
+// underflow), so the only rounding is the subtraction of the origin. When the
+// fitted coordinates are all >= 0, as with every projected CRS that has a
+// false origin (UTM, UPS, national grids), origin is rounded down to a
+// multiple of the unit in the last place of the largest coordinate; then the
+// subtraction is exact too, for every point of the fitted extent. The
+// normalized points are then an exact similarity image of the projected
+// ones: every orientation and in-circle sign, zero included, is the same, so
+// the triangulation of the normalized points is exactly the Delaunay
+// triangulation of the projected points (ties broken the same way, as the
+// order of coordinates is kept), and reverse(forward(p)) == p bit for bit. A
+// scale of 1/side rounds each coordinate on its own: on a rotated square
+// lattice of UTM coordinates it turned 2929 of 3481 cocircular cells into
+// non-cocircular ones (tests/test_geographic.cpp). Coordinates that straddle 0
 // (a transverse Mercator centred on the data) round in the subtraction, by at
 // most half a unit in the last place of the normalized value (2^-54 of the
-// side: 6e-12 m for a 100 km square), and reverse agrees within that.
+// side: 6e-12 m for a 100 km square), which is a thousand times below the
+// projection's own 5 nm.
 #pragma once
 
 #include <span>
