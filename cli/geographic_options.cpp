@@ -1,5 +1,6 @@
 #include "geographic_options.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 namespace tin::cli {
@@ -16,12 +17,24 @@ const char* const kGeographicUsage =
     "  --output-coordinates SPACE  original (default: the input's numbers, bit for bit), projected\n"
     "                     or normalized\n";
 
+namespace {
+
+// A zone, or meant to be one: "auto", "33N", also "99Q" or "33" (which
+// parse_geographic_options then refuses with a reason), "UPSN".
+bool looks_like_zone(const std::string& text) {
+  if (text == "auto" || io::parse_utm_zone(text)) return true;
+  const bool ups = text.size() >= 3 && (text.compare(0, 3, "UPS") == 0 || text.compare(0, 3, "ups") == 0);
+  return ups || (!text.empty() && text.size() <= 4 && std::isdigit(static_cast<unsigned char>(text[0])));
+}
+
+}  // namespace
+
 std::vector<std::string> expand_optional_utm_zone(const std::vector<std::string>& raw) {
   std::vector<std::string> expanded;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     expanded.push_back(raw[i]);
     if (raw[i] != "--utm") continue;
-    const bool zone_follows = i + 1 < raw.size() && (raw[i + 1] == "auto" || io::parse_utm_zone(raw[i + 1]));
+    const bool zone_follows = i + 1 < raw.size() && looks_like_zone(raw[i + 1]);
     if (!zone_follows) expanded.push_back("auto");
   }
   return expanded;

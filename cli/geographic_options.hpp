@@ -31,10 +31,11 @@ struct GeographicOptions {
   io::CoordinateSpace output = io::CoordinateSpace::original;
 };
 
-// --utm takes an optional zone: when the argument after it is not a zone
-// (parse_utm_zone) nor "auto", "auto" is inserted, so that Arguments can
-// treat --utm as a valued option. "tin build in.txt --utm -o out.ply" is
-// thus --utm auto, and "--utm 33N" the zone 33N.
+// --utm takes an optional zone: when the argument after it does not look
+// like one ("auto", or a word of at most 4 characters starting with a digit,
+// or starting with "UPS"), "auto" is inserted, so that Arguments can treat
+// --utm as a valued option. "tin build in.txt --utm -o out.ply" is thus
+// --utm auto, "--utm 33N" the zone 33N, and "--utm 99Q" an error naming 99Q.
 std::vector<std::string> expand_optional_utm_zone(const std::vector<std::string>& raw);
 // A command's option names with these options added.
 std::set<std::string> with_geographic_valued_options(std::set<std::string> valued);

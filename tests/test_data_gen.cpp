@@ -90,7 +90,8 @@ class EveryWorkload : public testing::TestWithParam<Workload> {};
 INSTANTIATE_TEST_SUITE_P(DataGen, EveryWorkload,
                          testing::Values(Workload::uniform, Workload::gaussian, Workload::sorted, Workload::partial,
                                          Workload::grid, Workload::jittered_grid, Workload::fractal, Workload::lidar,
-                                         Workload::survey, Workload::clustered),
+                                         Workload::survey, Workload::clustered, Workload::lonlat_grid,
+                                         Workload::lonlat_360, Workload::lonlat_antimeridian, Workload::lonlat_polar),
                          [](const testing::TestParamInfo<Workload>& info) {
                            std::string name(workload_info(info.param).name);
                            std::replace(name.begin(), name.end(), '-', '_');
@@ -174,6 +175,10 @@ TEST(DataGen, WorkloadsAreFrozen) {
       {Workload::lidar, 8706396809613841972u},
       {Workload::survey, 1584893633255583837u},
       {Workload::clustered, 10732373375844637744u},
+      {Workload::lonlat_grid, 13755169931135685446u},
+      {Workload::lonlat_360, 14977389374432079765u},
+      {Workload::lonlat_antimeridian, 8900739511150116598u},
+      {Workload::lonlat_polar, 6316019451003857194u},
   };
   for (const auto& [workload, expected_digest] : expected) {
     EXPECT_EQ(digest(generate_points(options_for(workload, 1000, 2024))), expected_digest)
@@ -456,9 +461,39 @@ TEST(DataGen, InvalidOptionsAreRefused) {
   EXPECT_FALSE(options_error(options).has_value());
 }
 
+// Each lon/lat lattice stays in its region, written in its convention.
+TEST(DataGen, LonLatWorkloadsKeepTheirRegionsAndConventions) {
+  struct Region {
+    Workload workload;
+    double west, east, south, north;  // Longitudes as written.
+  };
+  const Region regions[] = {{Workload::lonlat_grid, 12, 18, 44, 50},
+                            {Workload::lonlat_360, 200, 206, 18, 24},
+                            {Workload::lonlat_antimeridian, -180, 180, -20, -12},
+                            {Workload::lonlat_polar, -180, 180, 84, 89.5}};
+  for (const Region& region : regions) {
+    std::size_t west_of_antimeridian = 0;
+    for (const Point3& p : generate_points(options_for(region.workload, 2500))) {
+      ASSERT_GE(p.x, region.west);
+      ASSERT_LT(p.x, region.east);
+      ASSERT_GE(p.y, region.south);
+      ASSERT_LT(p.y, region.north);
+      ASSERT_LT(std::fabs(p.z), 0.1 * 30e3);  // relief 0.1 of 30 km.
+      if (region.workload == Workload::lonlat_antimeridian) {
+        ASSERT_TRUE(p.x >= 175 || p.x < -175) << p.x;
+        west_of_antimeridian += p.x >= 175;
+      }
+    }
+    if (region.workload == Workload::lonlat_antimeridian) {
+      EXPECT_EQ(west_of_antimeridian, 2500u / 2);
+    }
+  }
+}
+
 TEST(DataGen, CatalogueNamesEveryWorkloadOnce) {
   const std::vector<std::string> expected = {"uniform", "gaussian", "sorted", "partial", "grid", "jittered-grid",
-                                             "fractal", "lidar",    "survey", "clustered"};
+                                             "fractal", "lidar",    "survey", "clustered",
+                                             "lonlat-grid", "lonlat-360", "lonlat-antimeridian", "lonlat-polar"};
   std::vector<std::string> names;
   for (const WorkloadInfo& info : workload_catalog()) {
     names.emplace_back(info.name);

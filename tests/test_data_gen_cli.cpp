@@ -102,7 +102,7 @@ TEST_F(CliTest, AcceptsEveryWorkloadAndItsOptions) {
   std::istringstream text(read(file("out.xyz")));
   std::string header;
   std::getline(text, header);
-  EXPECT_EQ(header, "# tin-datagen clustered n=50 seed=1 relief=0.3 clusters=4");
+  EXPECT_EQ(header, "# tin-datagen lonlat-polar n=50 seed=1 relief=0.3");  // The last workload of the catalogue.
 }
 
 TEST_F(CliTest, BadArgumentsExitWithTwo) {
