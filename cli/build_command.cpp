@@ -31,10 +31,10 @@ const char* const kBuildUsage =
     "  --duplicates POLICY  keep-first (default: keep the first, report the others) or error\n"
     "  --stats            print statistics as one JSON object on stdout\n";
 
+namespace {
+
 // The usage with the coordinate-frame options.
 std::string build_usage() { return std::string(kBuildUsage) + kGeographicUsage; }
-
-namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
@@ -94,7 +94,7 @@ int build_command(const std::vector<std::string>& raw) {
 
   // Geographic or normalized input: triangulate the frame's working coordinates.
   const auto project_start = Clock::now();
-  const io::PointTable table = point_table_from_records(records);
+  const io::PointTable table = geographic.active ? point_table_from_records(records) : io::PointTable{};
   const std::optional<io::FittedFrame> fitted = fit_frame(geographic, table, input.string());
   if (fitted)
     for (std::size_t i = 0; i < xy.size(); ++i) xy[i] = {fitted->working.x[i], fitted->working.y[i]};
