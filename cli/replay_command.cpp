@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "arguments.hpp"
 #include "command_options.hpp"
@@ -41,6 +41,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // The vertices a user id has named over time; at most one is live at once
 // (an id removed and added again gets a new vertex; undo may revive the old).
+// Hashed: an ordered map of a million string ids costs about twenty scattered
+// string comparisons a lookup, which is more than the edit itself.
 class IdRegistry {
  public:
   void name(const std::string& id, VertexId v) {
@@ -59,7 +61,7 @@ class IdRegistry {
   const std::string& id_of(VertexId v) const { return id_of_[v.value()]; }
 
  private:
-  std::map<std::string, std::vector<VertexId>> handles_;
+  std::unordered_map<std::string, std::vector<VertexId>> handles_;
   std::vector<std::string> id_of_;
 };
 
@@ -117,9 +119,10 @@ int replay_command(const std::vector<std::string>& raw) {
     switch (command.kind) {
       case EditCommand::Kind::add: {
         if (ids.live(tin, command.id)) fail("duplicate id '" + command.id + "'");
-        const VertexId there = tin.find_vertex({command.x, command.y});
-        if (!there.is_none()) fail("the point is already in the TIN as id '" + ids.id_of(there) + "'");
+        // The insertion itself finds an existing vertex at (x, y) and then
+        // changes nothing; asking find_vertex first would cost a second walk.
         const InsertResult r = tin.insert({command.x, command.y}, command.z);
+        if (!r.inserted) fail("the point is already in the TIN as id '" + ids.id_of(r.vertex) + "'");
         ids.name(command.id, r.vertex);
         ++adds;
         break;

@@ -3,3 +3,4 @@ tin_add_test(test_frame_predicates SOURCES test_frame_predicates.cpp LIBS tin_co
 tin_add_test(test_triangulation SOURCES test_triangulation.cpp LIBS tin_core CGAL)
 tin_add_test(test_triangulation_cgal SOURCES test_triangulation_cgal.cpp LIBS tin_core CGAL)
 tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)
+tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_core)

@@ -47,11 +47,11 @@ std::pair<TriangleId, int> Triangulation::triangle_with_edge(VertexId a, VertexI
   return {TriangleId::none(), -1};
 }
 
-//        c                          c
-//       /|\                        / \
-//      / p \            ->        /   \         p of degree 3 leaves: the inverse of split_triangle
-//     / / \ \                    /     \
-//    a-------b                  a-------b
+/*        c                          c
+         /|\                        / \
+        / p \            ->        /   \         p of degree 3 leaves: the inverse of split_triangle
+       / / \ \                    /     \
+      a-------b                  a-------b */
 void Triangulation::merge_triangle(VertexId p) {
   TriangleId t0 = vertex_triangle_[p.value()];
   int k = index_of_vertex(t0, p);
@@ -87,11 +87,11 @@ void Triangulation::merge_triangle(VertexId p) {
   --live_vertex_count_;
 }
 
-//        c                          c
-//       /|\                        / \
-//      a-p-b            ->        a---b        p of degree 4 on the segment ab leaves:
-//       \|/                        \ /         the inverse of split_edge
-//        d                          d
+/*        c                          c
+         /|\                        / \
+        a-p-b            ->        a---b        p of degree 4 on the segment ab leaves:
+         \|/                        \ /         the inverse of split_edge
+          d                          d */
 void Triangulation::merge_edge(VertexId p, VertexId a, VertexId b) {
   // Around p counter-clockwise: (p, a, d), (p, d, b), (p, b, c), (p, c, a).
   TriangleId t = vertex_triangle_[p.value()];
@@ -148,18 +148,19 @@ bool Triangulation::remove(VertexId p) {
 }
 
 void Triangulation::remove_vertex(VertexId p) {
-  // Gamma: the neighbours of p counter-clockwise, and for each the triangle
-  // (p, q, next) of the star.
   if (!removal_scratch_) removal_scratch_ = std::make_unique<RemovalScratch>();
   RemovalScratch& scratch = *removal_scratch_;
+  // Gamma and the star triangles, counter-clockwise around p.
   std::vector<VertexId>& gamma = scratch.gamma;
   gamma.clear();
+  scratch.fan.clear();
   {
     const TriangleId start = vertex_triangle_[p.value()];
     TriangleId t = start;
     do {
       const int k = index_of_vertex(t, p);
       gamma.push_back(triangles_[t.value()].vertices[(k + 1) % 3]);
+      scratch.fan.push_back(t);
       t = triangles_[t.value()].neighbours[(k + 1) % 3];
     } while (t != start);
   }
@@ -167,9 +168,93 @@ void Triangulation::remove_vertex(VertexId p) {
     merge_triangle(p);
     return;
   }
+  // The random order in which the paper's way inserts Gamma's finite
+  // vertices. It is drawn whichever way D_Gamma is found, so that the
+  // generator's later draws (batch orders) do not depend on that choice.
+  scratch.finite.clear();
+  for (VertexId q : gamma)
+    if (!is_frame(q)) scratch.finite.push_back(q);
+  std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
 
-  // D_Gamma: the Delaunay triangulation of Gamma's finite vertices (with the
-  // frame) restricted to Gamma's interior.
+  // Ears need the in-circle test with a frame vertex as the fourth point only
+  // against a finite circle (where it is always outside), so at most one frame
+  // vertex; the DAG keeps the paper's way, which the experiments measure.
+  constexpr std::size_t kMaxEarDegree = 10;
+  const std::size_t frames = gamma.size() - scratch.finite.size();
+  const bool ears = !dag_ && options_.removal == RemovalMethod::automatic && gamma.size() <= kMaxEarDegree &&
+                    frames <= 1;
+  if (ears && star_delaunay_by_ears())
+    ++stats_.ear_removals;
+  else
+    star_delaunay_by_insertion();
+  unswap_star(p);
+}
+
+// D_Gamma by cutting ears. An ear (a, b, c) of the remaining polygon, convex
+// and with no other remaining vertex in its circle (exact, perturbed), is a
+// triangle of D_Gamma: the remaining polygon is always a union of triangles of
+// D(P - p), whose restriction to it is the Delaunay triangulation of its
+// vertices (unique under the perturbation), and a Delaunay triangle of those
+// vertices inside the polygon is one of them. Such an ear always exists while
+// four or more vertices remain (a triangulated polygon has two ears), so the
+// search ends with D_Gamma; O(k^3) predicates for degree k, allocation-free
+// once the buffers have grown. Devillers ("On deletion in Delaunay
+// triangulations") orders the ears by a priority to get O(k log k); for the
+// small degrees sent here the plain search is cheaper.
+bool Triangulation::star_delaunay_by_ears() {
+  RemovalScratch& scratch = *removal_scratch_;
+  const std::vector<VertexId>& gamma = scratch.gamma;
+  const int k = static_cast<int>(gamma.size());
+  const FramePredicates predicates(points_);
+  auto& polygon = scratch.polygon;
+  polygon.resize(gamma.size());
+  for (int i = 0; i < k; ++i) polygon[i] = i;
+  scratch.cells.clear();
+  scratch.cell_right_of.assign(gamma.size() * gamma.size(), -1);
+  auto add_cell = [&](int a, int b, int c) {
+    const int cell = static_cast<int>(scratch.cells.size());
+    scratch.cells.push_back({{a, b, c}, {-1, -1, -1}});
+    scratch.cell_right_of[a * k + b] = scratch.cell_right_of[b * k + c] = scratch.cell_right_of[c * k + a] = cell;
+  };
+  std::size_t start = 0;  // Where the last ear was cut: its neighbours are the new candidates.
+  while (polygon.size() > 3) {
+    const std::size_t m = polygon.size();
+    bool cut = false;
+    for (std::size_t step = 0; step < m && !cut; ++step) {
+      const std::size_t j = (start + step) % m;
+      const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
+      if (predicates.orient(gamma[a], gamma[b], gamma[c]) != Sign::positive) continue;
+      bool empty = true;
+      for (int d : polygon) {
+        // A frame vertex lies in no finite circle, and with at most one frame
+        // vertex in Gamma an ear tested against one is finite.
+        if (d == a || d == b || d == c || is_frame(gamma[d])) continue;
+        if (predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      add_cell(a, b, c);
+      polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(j));
+      start = j == 0 ? 0 : j - 1;
+      cut = true;
+    }
+    if (!cut) return false;  // Not reached (see above); the paper's way then decides.
+  }
+  add_cell(polygon[0], polygon[1], polygon[2]);
+  for (auto& cell : scratch.cells)
+    for (int i = 0; i < 3; ++i)
+      cell.across[i] = scratch.cell_right_of[cell.corner[(i + 2) % 3] * k + cell.corner[(i + 1) % 3]];
+  return true;
+}
+
+// D_Gamma as the paper computes it: the Delaunay triangulation of Gamma's
+// finite vertices (with the frame), in random order, in a small triangulation
+// of its own, restricted to Gamma's interior.
+void Triangulation::star_delaunay_by_insertion() {
+  RemovalScratch& scratch = *removal_scratch_;
+  const std::vector<VertexId>& gamma = scratch.gamma;
   if (!scratch.star) {
     Options local_options;
     local_options.locate = LocateMethod::walk;
@@ -181,23 +266,23 @@ void Triangulation::remove_vertex(VertexId p) {
     scratch.star->clear_mesh();
   }
   Triangulation& local = *scratch.star;
-  std::vector<VertexId>& finite = scratch.finite;
-  finite.clear();
-  for (VertexId q : gamma)
-    if (!is_frame(q)) finite.push_back(q);
-  std::shuffle(finite.begin(), finite.end(), random_);
+  const std::vector<VertexId>& finite = scratch.finite;
   auto& local_of = scratch.local_of;  // (global, local), sorted by global.
   local_of.clear();
   for (VertexId q : finite) local_of.push_back({q, local.insert(points_[q.value()]).vertex});
   std::sort(local_of.begin(), local_of.end());
-  auto& global_of = scratch.global_of;
-  global_of.resize(finite.size());
-  for (const auto& [g, l] : local_of) global_of[l.value()] = g;
   auto to_local = [&](VertexId g) {
     if (is_frame(g)) return g;
     return std::lower_bound(local_of.begin(), local_of.end(), std::make_pair(g, VertexId(0)))->second;
   };
-  auto to_global = [&](VertexId l) { return is_frame(l) ? l : global_of[l.value()]; };
+  auto& position_of_local = scratch.position_of_local;  // Local finite vertex -> its index in gamma.
+  position_of_local.assign(finite.size(), -1);
+  for (std::size_t i = 0; i < gamma.size(); ++i)
+    if (!is_frame(gamma[i])) position_of_local[to_local(gamma[i]).value()] = static_cast<int>(i);
+  auto position = [&](VertexId l) {
+    if (!is_frame(l)) return position_of_local[l.value()];
+    return static_cast<int>(std::find(gamma.begin(), gamma.end(), l) - gamma.begin());
+  };
 
   // The triangles inside Gamma: a flood fill from Gamma's boundary edges,
   // which D_Gamma contains since each was Delaunay with p present.
@@ -218,42 +303,54 @@ void Triangulation::remove_vertex(VertexId p) {
     assert(!t.is_none());
     if (!inside[t.value()]) inside[t.value()] = 1, fill.push_back(t);
   }
-  while (!fill.empty()) {
-    const TriangleId t = fill.back();
-    fill.pop_back();
+  auto& cell_of_slot = scratch.cell_of_slot;
+  cell_of_slot.assign(local.triangle_slot_count(), -1);
+  scratch.cells.clear();
+  std::vector<TriangleId>& slots = scratch.fill;  // Grows behind the fill's front: the cells' slots.
+  for (std::size_t next = 0; next < slots.size(); ++next) {
+    const TriangleId t = slots[next];
+    cell_of_slot[t.value()] = static_cast<int>(scratch.cells.size());
+    scratch.cells.push_back({{position(local.vertex(t, 0)), position(local.vertex(t, 1)), position(local.vertex(t, 2))},
+                             {-1, -1, -1}});
     for (int i = 0; i < 3; ++i) {
       const VertexId a = local.vertex(t, (i + 1) % 3), b = local.vertex(t, (i + 2) % 3);
       if (on_boundary(a, b)) continue;
       const TriangleId u = local.neighbour(t, i);
-      if (!inside[u.value()]) inside[u.value()] = 1, fill.push_back(u);
+      if (!inside[u.value()]) inside[u.value()] = 1, slots.push_back(u);
     }
   }
+  for (std::size_t c = 0; c < slots.size(); ++c)
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = local.neighbour(slots[c], i);
+      if (!u.is_none() && inside[u.value()]) scratch.cells[c].across[i] = cell_of_slot[u.value()];
+    }
+}
 
-  // The triangle of D_Gamma that contains p, named from its smallest corner
-  // as insertion names it; or the edge of D_Gamma that p lies on.
-  const Location where = local.locate(points_[p.value()]);
-  assert(where.kind != Location::Kind::on_vertex && inside[where.triangle.value()]);
+void Triangulation::unswap_star(VertexId p) {
+  RemovalScratch& scratch = *removal_scratch_;
+  const std::vector<VertexId>& gamma = scratch.gamma;
+  const auto& cells = scratch.cells;
+  auto corner = [&](int cell, int i) { return gamma[cells[cell].corner[i % 3]]; };
+  auto index_across = [&](int cell, int from) {  // The edge of `cell` shared with `from`.
+    const auto& across = cells[cell].across;
+    return across[0] == from ? 0 : (across[1] == from ? 1 : 2);
+  };
 
-  // The neighbour of p that starts each triangle (p, q, next) of the star.
-  auto& fan = scratch.fan;
-  auto refresh_fan = [&] {
-    fan.clear();
-    const TriangleId start = vertex_triangle_[p.value()];
-    TriangleId t = start;
-    do {
-      const int k = index_of_vertex(t, p);
-      fan.push_back({triangles_[t.value()].vertices[(k + 1) % 3], t});
-      t = triangles_[t.value()].neighbours[(k + 1) % 3];
-    } while (t != start);
-    std::sort(fan.begin(), fan.end());
-  };
-  refresh_fan();
-  auto star_triangle = [&](VertexId q) {  // The star triangle (p, q, .).
-    return std::lower_bound(fan.begin(), fan.end(), std::make_pair(q, TriangleId(0)))->second;
-  };
-  auto set_star_triangle = [&](VertexId q, TriangleId t) {
-    std::lower_bound(fan.begin(), fan.end(), std::make_pair(q, TriangleId(0)))->second = t;
-  };
+  // The triangle of D_Gamma that contains p, or the edge of D_Gamma that p lies on.
+  const FramePredicates predicates(points_);
+  const Point2& point_p = points_[p.value()];
+  int where = -1, edge = -1;
+  for (int c = 0; c < static_cast<int>(cells.size()) && where < 0; ++c) {
+    int zero = -1;
+    bool outside = false;
+    for (int i = 0; i < 3 && !outside; ++i) {
+      const Sign side = predicates.orient(corner(c, i + 1), corner(c, i + 2), point_p);
+      if (side == Sign::negative) outside = true;
+      if (side == Sign::zero) zero = i;
+    }
+    if (!outside) where = c, edge = zero;
+  }
+  assert(where >= 0);
 
   // UnSwap(x, z): the D_Gamma triangle right of x->z is (z, x, y); undo its
   // subtree (edges y->z, then x->y), then swap the edge p-y of the star
@@ -261,64 +358,60 @@ void Triangulation::remove_vertex(VertexId p) {
   using Task = RemovalScratch::Task;
   auto& tasks = scratch.tasks;
   tasks.clear();
-  auto push_subtree = [&](TriangleId parent, int i) {
-    // The triangle across edge i of `parent`, if it lies inside Gamma.
-    const TriangleId u = local.neighbour(parent, i);
-    if (u.is_none() || !inside[u.value()]) return;
-    tasks.push_back({u, local.index_of_neighbour(u, parent), false});
+  auto push_subtree = [&](int parent, int i) {
+    const int u = cells[parent].across[i];
+    if (u >= 0) tasks.push_back({u, index_across(u, parent), false});
   };
   auto run = [&] {
     while (!tasks.empty()) {
       Task task = tasks.back();
       tasks.pop_back();
-      const VertexId y = local.vertex(task.local, task.edge);
-      const VertexId z = local.vertex(task.local, (task.edge + 1) % 3);  // (y, z, x) counter-clockwise
-      const VertexId x = local.vertex(task.local, (task.edge + 2) % 3);
       if (!task.expanded) {
         task.expanded = true;
         tasks.push_back(task);
-        push_subtree(task.local, (task.edge + 1) % 3);  // Edge x->y (opposite z): second.
-        push_subtree(task.local, (task.edge + 2) % 3);  // Edge y->z (opposite x): first.
+        push_subtree(task.cell, (task.edge + 1) % 3);  // Edge x->y (opposite z): second.
+        push_subtree(task.cell, (task.edge + 2) % 3);  // Edge y->z (opposite x): first.
         continue;
       }
-      // Star triangles (p, x, y) and (p, y, z) become (x, y, z) and (p, x, z).
-      const TriangleId pxy = star_triangle(to_global(x));
+      // Star triangles (p, x, y) and (p, y, z) become (x, y, z) and (p, x, z);
+      // the cell is (y, z, x) counter-clockwise from the shared edge's far corner.
+      const int x = cells[task.cell].corner[(task.edge + 2) % 3];
+      const TriangleId pxy = scratch.fan[x];
       const int k = index_of_vertex(pxy, p);
-      const TriangleId pxz = flip_edge(pxy, (k + 1) % 3)[1];  // Flip the edge p-y, opposite x.
+      scratch.fan[x] = flip_edge(pxy, (k + 1) % 3)[1];  // Flip the edge p-y, opposite x.
       ++stats_.deletion_swaps;
-      set_star_triangle(to_global(x), pxz);
     }
   };
 
-  if (where.kind == Location::Kind::in_triangle) {
+  if (edge < 0) {
+    // Named from its smallest corner, as insertion names it: insertion did
+    // SwapTest(ab), (bc), (ca); undo in reverse: ca, bc, ab.
     int first = 0;
     for (int i = 1; i < 3; ++i)
-      if (to_global(local.vertex(where.triangle, i)) < to_global(local.vertex(where.triangle, first))) first = i;
-    // Insertion did SwapTest(ab), (bc), (ca); undo in reverse: ca, bc, ab.
+      if (corner(where, i) < corner(where, first)) first = i;
     const int a = first, b = (first + 1) % 3, c = (first + 2) % 3;
-    push_subtree(where.triangle, c);  // Edge ab, opposite c: undone last.
-    push_subtree(where.triangle, a);  // Edge bc, opposite a.
-    push_subtree(where.triangle, b);  // Edge ca, opposite b: undone first.
+    push_subtree(where, c);  // Edge ab, opposite c: undone last.
+    push_subtree(where, a);  // Edge bc, opposite a.
+    push_subtree(where, b);  // Edge ca, opposite b: undone first.
     run();
     merge_triangle(p);
   } else {
     // p on the D_Gamma edge between (c, a, b) and (d, b, a), named as split_edge names it.
-    TriangleId t = where.triangle;
-    int i = where.index;
-    if (to_global(local.vertex(t, (i + 2) % 3)) < to_global(local.vertex(t, (i + 1) % 3))) {
-      const TriangleId other = local.neighbour(t, i);
-      i = local.index_of_neighbour(other, t);
+    int t = where, i = edge;
+    if (corner(t, i + 2) < corner(t, i + 1)) {
+      const int other = cells[t].across[i];
+      i = index_across(other, t);
       t = other;
     }
-    const TriangleId u = local.neighbour(t, i);
-    const int j = local.index_of_neighbour(u, t);
+    const int u = cells[t].across[i];
+    const int j = index_across(u, t);
     // Insertion tested ad, db, bc, ca in that order; undo ca, bc, db, ad.
     push_subtree(u, (j + 1) % 3);  // Edge a-d of u = (d, b, a), opposite b: last.
     push_subtree(u, (j + 2) % 3);  // Edge d-b, opposite a.
     push_subtree(t, (i + 1) % 3);  // Edge b-c of t = (c, a, b), opposite a.
     push_subtree(t, (i + 2) % 3);  // Edge c-a, opposite b: first.
     run();
-    merge_edge(p, to_global(local.vertex(t, (i + 1) % 3)), to_global(local.vertex(t, (i + 2) % 3)));
+    merge_edge(p, corner(t, i + 1), corner(t, i + 2));
   }
 }
 

@@ -18,6 +18,8 @@ struct Statistics {
   std::uint64_t dag_depth = 0;          // Longest root-to-leaf path seen by a location.
   std::uint64_t deletions = 0;          // Vertices removed.
   std::uint64_t deletion_swaps = 0;     // Flips performed by UnSwap.
+  std::uint64_t ear_removals = 0;       // Deletions whose D_Gamma was found in place by ears
+                                        // (RemovalMethod::automatic); the others used a scratch triangulation.
   std::uint64_t reorganizations = 0;    // Rebuilds of the history DAG (Section 4).
   std::uint64_t replayed_changes = 0;   // Journal entries replayed by restore().
 };

@@ -55,6 +55,16 @@ enum class InsertionOrder : std::uint8_t {
   spatial,    // Biased randomized insertion order, rounds sorted along a Hilbert curve.
 };
 
+// How remove() finds D_Gamma, the Delaunay triangulation of the polygon of a
+// removed vertex's neighbours. Both give the same triangles and the same swaps
+// (D_Gamma is unique under the perturbation); they differ in cost only.
+enum class RemovalMethod : std::uint8_t {
+  automatic,           // Without the history DAG, a star of at most 10 vertices (and at most one frame
+                       // vertex) is triangulated in place by cutting ears with empty circles; otherwise
+                       // as star_triangulation.
+  star_triangulation,  // Always the paper's way: the star's vertices inserted into a scratch triangulation.
+};
+
 struct Options {
   LocateMethod locate = LocateMethod::history_dag;
   std::uint64_t seed = 1;  // Seeds the triangulation's own generator (orders, rounds).
@@ -68,6 +78,7 @@ struct Options {
   // the live points (Section 4), so that its depth stays O(log n) under long
   // sequences of insertions and deletions. Undo survives it.
   bool reorganize = true;
+  RemovalMethod removal = RemovalMethod::automatic;
 };
 
 // The outcome of inserting one point. When a vertex with the same (x, y)
@@ -238,6 +249,9 @@ class Triangulation {
   void merge_edge(VertexId p, VertexId a, VertexId b);
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
   void remove_vertex(VertexId p);
+  bool star_delaunay_by_ears();           // D_Gamma of removal_scratch_->gamma, in place; false: not found.
+  void star_delaunay_by_insertion();      // D_Gamma by the paper's scratch triangulation.
+  void unswap_star(VertexId p);           // UnSwap along D_Gamma, then the final merge.
   void redistribute(std::span<const TriangleId> old, std::span<const TriangleId> created, VertexId inserted);
   void relabel_vertex(VertexId from, VertexId to);
   void apply(const Change& change);
