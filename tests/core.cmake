@@ -4,3 +4,4 @@ tin_add_test(test_triangulation SOURCES test_triangulation.cpp LIBS tin_core CGA
 tin_add_test(test_triangulation_cgal SOURCES test_triangulation_cgal.cpp LIBS tin_core CGAL)
 tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)
 tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_core)
+tin_add_test(test_walk_starts SOURCES test_walk_starts.cpp LIBS tin_core)

@@ -1,10 +1,12 @@
 // Point location: the visibility walk, classification of a point against a
 // triangle, and the buckets of a batch. The history DAG is in history_dag.cpp.
 #include <algorithm>
+#include <cmath>
 
 #include "frame_predicates.hpp"
 #include "history_dag.hpp"
 #include "point_buckets.hpp"
+#include "walk_starts.hpp"
 #include "tin/triangulation.hpp"
 
 namespace tin {
@@ -69,7 +71,32 @@ Location Triangulation::walk(const Point2& p, TriangleId start, std::uint64_t* m
   return from_orientations(t, side);
 }
 
-Location Triangulation::locate(Point2 p) const { return walk(p, last_triangle_, nullptr); }
+Location Triangulation::locate(Point2 p) const { return walk(p, walk_start(p), nullptr); }
+
+TriangleId Triangulation::walk_start(const Point2& p) const {
+  TriangleId start = last_triangle_;
+  if (!walk_starts_ || walk_starts_->empty()) return start;
+  walk_starts_->visit_around(walk_starts_->cell_of(p), [&](VertexId v) {
+    if (!is_live(v)) return false;
+    start = vertex_triangle_[v.value()];
+    return true;
+  });
+  return start;
+}
+
+void Triangulation::rebuild_walk_starts() {
+  Point2 low{INFINITY, INFINITY}, high{-INFINITY, -INFINITY};
+  for (std::uint32_t v = 0; v < vertex_triangle_.size(); ++v)
+    if (!vertex_triangle_[v].is_none()) {
+      const Point2& p = points_[v];
+      low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+      high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+    }
+  walk_starts_->reset(low, high, live_vertex_count_);
+  for (std::uint32_t v = 0; v < vertex_triangle_.size(); ++v)
+    if (!vertex_triangle_[v].is_none()) walk_starts_->set(walk_starts_->cell_of(points_[v]), VertexId(v));
+  walk_starts_->fill_empty_cells();
+}
 
 VertexId Triangulation::find_vertex(Point2 p) const {
   const Location where = locate(p);

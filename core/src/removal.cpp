@@ -17,6 +17,7 @@
 #include "point_buckets.hpp"
 #include "removal_scratch.hpp"
 #include "tin/triangulation.hpp"
+#include "walk_starts.hpp"
 
 namespace tin {
 
@@ -142,6 +143,16 @@ bool Triangulation::remove(VertexId p) {
   if (!is_live(p)) return false;
   begin_update();
   remove_vertex(p);
+  if (walk_starts_ && !walk_starts_->empty()) {
+    // A cell that named p names a neighbour now, which lay next to it.
+    const std::size_t cell = walk_starts_->cell_of(points_[p.value()]);
+    if (walk_starts_->vertex(cell) == p)
+      for (VertexId q : removal_scratch_->gamma)
+        if (!is_frame(q)) {
+          walk_starts_->set(cell, q);
+          break;
+        }
+  }
   ++stats_.deletions;
   end_update(1);
   return true;

@@ -11,6 +11,7 @@
 #include "point_buckets.hpp"
 #include "removal_scratch.hpp"
 #include "spatial_order.hpp"
+#include "walk_starts.hpp"
 
 namespace tin {
 
@@ -18,6 +19,7 @@ Triangulation::Triangulation(Options options)
     : options_(options), random_(options.seed), journal_(std::make_unique<Journal>(options.max_versions)) {
   if (options_.locate == LocateMethod::history_dag) dag_ = std::make_unique<HistoryDag>();
   if (options_.locate == LocateMethod::bucketing) buckets_ = std::make_unique<PointBuckets>();
+  if (options_.locate == LocateMethod::walk) walk_starts_ = std::make_unique<WalkStarts>();
   // The root: the frame's triangle, which contains the whole plane.
   const bool record = options_.record_changes;
   options_.record_changes = false;
@@ -34,6 +36,7 @@ void Triangulation::clear_mesh() {
   triangles_.clear();
   free_triangles_.clear();
   live_vertex_count_ = 0;
+  if (walk_starts_) walk_starts_->clear();
   stats_ = {};
   last_triangle_ = make_triangle(FramePredicates::frame_vertex(0), FramePredicates::frame_vertex(1),
                                  FramePredicates::frame_vertex(2));
@@ -112,6 +115,7 @@ MemoryUsage Triangulation::memory_usage() const {
   if (dag_) usage.history_bytes += dag_->memory_bytes();
   usage.history_bytes += journal_->memory_bytes();
   if (buckets_) usage.history_bytes += buckets_->memory_bytes();
+  if (walk_starts_) usage.history_bytes += walk_starts_->memory_bytes();
   return usage;
 }
 
@@ -159,8 +163,16 @@ InsertResult Triangulation::insert(Point2 p, double z, std::optional<std::uint64
   assert(std::isfinite(p.x) && std::isfinite(p.y));
   begin_update();
   const VertexId v = add_vertex_slot(p, z);
-  const Location where = locate_vertex(v);
+  Location where;
+  if (walk_starts_) {
+    if (live_vertex_count_ >= WalkStarts::kMinimumPoints && live_vertex_count_ > 2 * walk_starts_->cell_count())
+      rebuild_walk_starts();
+    where = walk(p, walk_start(p), &stats_.point_moves);
+  } else {
+    where = locate_vertex(v);
+  }
   const InsertResult result = insert_vertex(v, where);
+  if (result.inserted && walk_starts_ && !walk_starts_->empty()) walk_starts_->set(walk_starts_->cell_of(p), v);
   if (!result.inserted) {
     // Nothing changed: give the handle back.
     points_.pop_back();

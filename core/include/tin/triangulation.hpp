@@ -43,7 +43,8 @@ namespace tin {
 enum class LocateMethod : std::uint8_t {
   history_dag,  // Guibas-Knuth-Sharir history graph: online, no advance knowledge.
   bucketing,    // Conflict lists of the points of a batch known in advance.
-  walk,         // Visibility walk from the last triangle touched (fast with spatial order).
+  walk,         // Visibility walk: in a batch from the last triangle touched (fast with spatial
+                // order), online from a vertex near the point (a grid of vertices, walk_starts.hpp).
 };
 
 // The order in which insert_batch() inserts its points.
@@ -132,6 +133,7 @@ struct ValidationReport {
 class HistoryDag;
 class PointBuckets;
 class Journal;
+class WalkStarts;
 
 class Triangulation {
  public:
@@ -235,6 +237,8 @@ class Triangulation {
   InsertResult insert_vertex(VertexId v, const Location& where);
   Location locate_vertex(VertexId v);
   Location walk(const Point2& p, TriangleId start, std::uint64_t* moves) const;
+  TriangleId walk_start(const Point2& p) const;  // Near p from walk_starts_, else the last triangle.
+  void rebuild_walk_starts();
   Location classify(TriangleId t, const Point2& p) const;
   TriangleId make_triangle(VertexId a, VertexId b, VertexId c);
   void release_triangle(TriangleId t);
@@ -280,6 +284,7 @@ class Triangulation {
 
   std::unique_ptr<HistoryDag> dag_;
   std::unique_ptr<PointBuckets> buckets_;
+  std::unique_ptr<WalkStarts> walk_starts_;  // LocateMethod::walk: where online insertions start walking.
   std::unique_ptr<Journal> journal_;
   std::uint64_t requests_ = 0;                    // t: insertions and deletions requested so far.
   std::uint64_t requests_at_reorganization_ = 0;  // t0.
