@@ -173,6 +173,7 @@ const std::vector<Contender> kContenders = {
     {"ours-bucketing", "cgal-range", false},
     {"cgal-range", "", true},
     {"ours-online-dag", "cgal-hierarchy", false},
+    {"ours-online-walk", "cgal-hierarchy", false},
     {"cgal-hierarchy", "", false},
 };
 
@@ -291,6 +292,16 @@ Run run_contender(const std::string& name, const Dataset& data, const std::vecto
     return measure(
         [&] {
           auto t = std::make_unique<tin::Triangulation>(our_options(tin::LocateMethod::history_dag, seed));
+          for (const tin::Point2& p : shuffled) t->insert(p);
+          return t;
+        },
+        [&](Run& run, const tin::Triangulation& t) { finish_ours(run, t, config, ranker); });
+  }
+  if (name == "ours-online-walk") {
+    // Online without the DAG: each walk starts from a grid cell's vertex near the point.
+    return measure(
+        [&] {
+          auto t = std::make_unique<tin::Triangulation>(our_options(tin::LocateMethod::walk, seed));
           for (const tin::Point2& p : shuffled) t->insert(p);
           return t;
         },
@@ -616,7 +627,7 @@ void usage() {
                "  --no-journal also sets max_versions=0 (no undo journal)\n"
                "  default   10^5 sets (R=3, bulk builds R=5) and 10^6 sets (R=2, bulk builds R=3);\n"
                "  --quick: 10^5 sets only; --large: adds uniform 10^7 (R=1); --reps R: R for everything\n"
-               "  contenders: ours-bulk ours-bucketing cgal-range ours-online-dag cgal-hierarchy\n"
+               "  contenders: ours-bulk ours-bucketing cgal-range ours-online-dag ours-online-walk cgal-hierarchy\n"
                "  datasets:   uniform-1e5 gaussian-1e5 grid-316 uniform-1e6 gaussian-1e6 grid-1000 uniform-1e7\n";
 }
 
@@ -691,7 +702,7 @@ int main(int argc, char** argv) {
               read_cpu_model().c_str(), sysconf(_SC_NPROCESSORS_ONLN), compiler_string().c_str(), CGAL_VERSION_STR,
               journal_versions(our_options(tin::LocateMethod::walk, config.seed)));
   std::printf("ns/pt: best of R wall time / n; speedup: CGAL reference time / our time (>1: ours faster;\n"
-              "bulk & bucketing vs cgal-range, online-dag vs cgal-hierarchy); heap B/v: live-heap growth per vertex;\n"
+              "bulk & bucketing vs cgal-range, online-dag and online-walk vs cgal-hierarchy); heap B/v: live-heap growth per vertex;\n"
               "mesh/hist B/v: memory_usage() per vertex (ours); peak RSS and RSS growth are in the JSON;\n"
               "'*' after ns/pt: the run got <90%% of a CPU (contended: rerun on an idle machine).\n\n");
   print_header();

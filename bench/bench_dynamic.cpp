@@ -2,7 +2,7 @@
 // sequence and restore(), against CGAL's Delaunay_triangulation_2 (plain and
 // with Triangulation_hierarchy_2) on the same sequences in the same run.
 //
-//   tin-bench-dynamic [--quick] [--json PATH]
+//   tin-bench-dynamic [--quick] [--json PATH] [--write-steady-script DIR]
 //
 // 1. deletion: remove 10% of n points (random vertices) from a built TIN.
 // 2. steady state: n live points, then m operations alternating a removal of
@@ -21,6 +21,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tin/triangulation.hpp"
@@ -91,9 +92,14 @@ void deletion(std::size_t n) {
     cgal_ns = seconds_since(start) * 1e9 / double(victims.size());
     report(name, "CGAL Delaunay_triangulation_2", cgal_ns);
   }
-  for (const auto& [label, locate] : {std::pair{"ours (walk, no DAG)", tin::LocateMethod::walk},
-                                      std::pair{"ours (history DAG kept up)", tin::LocateMethod::history_dag}}) {
-    tin::Triangulation t(ours(locate, false, false));
+  for (const auto& [label, locate, removal] :
+       {std::tuple{"ours (walk, no DAG: ears in place)", tin::LocateMethod::walk, tin::RemovalMethod::automatic},
+        std::tuple{"ours (walk, paper's scratch D_Gamma)", tin::LocateMethod::walk,
+                   tin::RemovalMethod::star_triangulation},
+        std::tuple{"ours (history DAG kept up)", tin::LocateMethod::history_dag, tin::RemovalMethod::automatic}}) {
+    tin::Options options = ours(locate, false, false);
+    options.removal = removal;
+    tin::Triangulation t(options);
     const tin::BatchResult batch = t.insert_batch(points, {}, tin::InsertionOrder::spatial);
     const auto start = Clock::now();
     for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
@@ -138,7 +144,8 @@ void steady_state(std::size_t n, std::size_t m) {
   for (const auto& [label, locate, journal] :
        {std::tuple{"ours (DAG + reorganization)", tin::LocateMethod::history_dag, false},
         std::tuple{"ours (DAG + reorg. + undo journal)", tin::LocateMethod::history_dag, true},
-        std::tuple{"ours (walk)", tin::LocateMethod::walk, false}}) {
+        std::tuple{"ours (walk: grid starts, ears)", tin::LocateMethod::walk, false},
+        std::tuple{"ours (walk + undo journal)", tin::LocateMethod::walk, true}}) {
     tin::Triangulation t(ours(locate, journal));
     std::vector<tin::VertexId> live;
     for (const auto& p : base) live.push_back(t.insert(p).vertex);
@@ -172,9 +179,35 @@ void steady_state(std::size_t n, std::size_t m) {
       char restore_note[128];
       std::snprintf(restore_note, sizeof restore_note, "1000 versions back: %.2f ms; a rebuild: %.2f ms (%.1fx)",
                     restore_s * 1e3, rebuild_s * 1e3, rebuild_s / restore_s);
-      report("restore", "ours restore(version - 1000)", restore_s * 1e9 / 1000, restore_note);
+      report("restore", std::string("restore(version - 1000), ") + label, restore_s * 1e9 / 1000, restore_note);
     }
   }
+}
+
+// The steady state of steady_state(n, m) as input for `tin replay`: DIR/base.xyz
+// (the n base points; replay names them by line number) and DIR/steady.txt
+// (m edits alternating `remove` and `add`), coordinates in the shortest form
+// that reads back exactly.
+void write_steady_script(std::size_t n, std::size_t m, const std::string& directory) {
+  const auto base = uniform_points(n, 3);
+  const auto arrivals = uniform_points(m / 2, 4);
+  std::mt19937_64 choose(5);
+  std::vector<std::string> live;
+  std::ofstream points(directory + "/base.xyz"), script(directory + "/steady.txt");
+  char line[128];
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(line, sizeof line, "%.17g %.17g 0\n", base[i].x, base[i].y);
+    points << line;
+    live.push_back(std::to_string(i + 1));
+  }
+  for (std::size_t k = 0; k < m / 2; ++k) {
+    const std::size_t i = choose() % live.size();
+    script << "remove " << live[i] << "\n";
+    live[i] = "a" + std::to_string(k);
+    std::snprintf(line, sizeof line, "add %s %.17g %.17g 0\n", live[i].c_str(), arrivals[k].x, arrivals[k].y);
+    script << line;
+  }
+  std::printf("wrote %s/base.xyz and %s/steady.txt\n", directory.c_str(), directory.c_str());
 }
 
 // 3. The pathological sequence: one point inserted and deleted N times.
@@ -193,7 +226,8 @@ void pathological(std::size_t n, std::size_t repeats) {
         const std::uint64_t depth = t.statistics().point_moves - before;
         t.remove(probe);
         deepest = std::max(deepest, depth);
-        depths += (depths.empty() ? "" : " ") + std::to_string(depth);
+        if (!depths.empty()) depths += ' ';
+        depths += std::to_string(depth);
       }
     }
     const double ns = seconds_since(start) * 1e9 / double(2 * repeats);
@@ -211,8 +245,11 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
-    else {
-      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--json PATH]\n");
+    else if (arg == "--write-steady-script" && i + 1 < argc) {
+      write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]);
+      return 0;
+    } else {
+      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
     }
   }
