@@ -288,20 +288,14 @@ Run run_contender(const std::string& name, const Dataset& data, const std::vecto
         },
         [&](Run& run, const tin::Triangulation& t) { finish_ours(run, t, config, ranker); });
   }
-  if (name == "ours-online-dag") {
+  if (name == "ours-online-dag" || name == "ours-online-walk") {
+    // One point at a time in the shuffled order; without the DAG each walk
+    // starts from a grid cell's vertex near the point.
+    const tin::LocateMethod locate =
+        name == "ours-online-dag" ? tin::LocateMethod::history_dag : tin::LocateMethod::walk;
     return measure(
         [&] {
-          auto t = std::make_unique<tin::Triangulation>(our_options(tin::LocateMethod::history_dag, seed));
-          for (const tin::Point2& p : shuffled) t->insert(p);
-          return t;
-        },
-        [&](Run& run, const tin::Triangulation& t) { finish_ours(run, t, config, ranker); });
-  }
-  if (name == "ours-online-walk") {
-    // Online without the DAG: each walk starts from a grid cell's vertex near the point.
-    return measure(
-        [&] {
-          auto t = std::make_unique<tin::Triangulation>(our_options(tin::LocateMethod::walk, seed));
+          auto t = std::make_unique<tin::Triangulation>(our_options(locate, seed));
           for (const tin::Point2& p : shuffled) t->insert(p);
           return t;
         },
