@@ -30,7 +30,7 @@ const char* const kReplayUsage =
     "                       add ID X Y Z | remove ID | undo [K] | redo [K]\n"
     "  -o, --output FILE  the TIN: .off, .ply or .obj (written to a temporary file, then renamed)\n"
     "  --base POINTS      start from these points (x y [z] lines); their ids are their line numbers\n"
-    "  --locate METHOD    dag (default), bucket or walk\n"
+    "  --locate METHOD    walk (default: each edit walks from a vertex near its point), dag or bucket\n"
     "  --seed N           seed of the random choices (default 1)\n"
     "  --stats            print statistics as one JSON object on stdout\n";
 
@@ -41,28 +41,49 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // The vertices a user id has named over time; at most one is live at once
 // (an id removed and added again gets a new vertex; undo may revive the old).
-// Hashed: an ordered map of a million string ids costs about twenty scattered
-// string comparisons a lookup, which is more than the edit itself.
+// One hashed lookup an edit, and no allocation per id beyond the table's
+// node: an ordered map of a million string ids costs about twenty scattered
+// string comparisons a lookup, a vector of handles per id a malloc, and
+// either costs more than the edit itself.
 class IdRegistry {
  public:
-  void name(const std::string& id, VertexId v) {
-    handles_[id].push_back(v);
-    if (id_of_.size() <= v.value()) id_of_.resize(v.value() + 1);
-    id_of_[v.value()] = id;
+  struct Name {
+    std::uint32_t newest = kNone;  // Index in handles_ of the newest vertex of the name.
+  };
+  using Entry = std::unordered_map<std::string, Name>::value_type;
+
+  explicit IdRegistry(std::size_t expected_names) {
+    names_.reserve(expected_names);
+    handles_.reserve(expected_names);
   }
-  bool known(const std::string& id) const { return handles_.count(id) > 0; }
-  std::optional<VertexId> live(const Triangulation& tin, const std::string& id) const {
-    auto it = handles_.find(id);
-    if (it == handles_.end()) return std::nullopt;
-    for (VertexId v : it->second)
-      if (tin.is_live(v)) return v;
+  // The entry of `id`, made (with no vertex yet) when the id is new.
+  Entry& entry(const std::string& id) { return *names_.try_emplace(id).first; }
+  const Entry* find(const std::string& id) const {
+    const auto it = names_.find(id);
+    return it == names_.end() ? nullptr : &*it;
+  }
+  void name(Entry& entry, VertexId v) {
+    handles_.push_back({v, entry.second.newest});
+    entry.second.newest = static_cast<std::uint32_t>(handles_.size() - 1);
+    if (id_of_.size() <= v.value()) id_of_.resize(v.value() + 1, nullptr);
+    id_of_[v.value()] = &entry.first;  // Keys of an unordered_map stay put.
+  }
+  std::optional<VertexId> live(const Triangulation& tin, const Name& name) const {
+    for (std::uint32_t k = name.newest; k != kNone; k = handles_[k].older)
+      if (tin.is_live(handles_[k].vertex)) return handles_[k].vertex;
     return std::nullopt;
   }
-  const std::string& id_of(VertexId v) const { return id_of_[v.value()]; }
+  const std::string& id_of(VertexId v) const { return *id_of_[v.value()]; }
 
  private:
-  std::unordered_map<std::string, std::vector<VertexId>> handles_;
-  std::vector<std::string> id_of_;
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  struct Handle {
+    VertexId vertex;
+    std::uint32_t older;  // The name's previous vertex, or kNone.
+  };
+  std::unordered_map<std::string, Name> names_;
+  std::vector<Handle> handles_;
+  std::vector<const std::string*> id_of_;
 };
 
 }  // namespace
@@ -80,7 +101,9 @@ int replay_command(const std::vector<std::string>& raw) {
   const std::filesystem::path output = *output_arg;
   const io::MeshFormat format = output_format(output);
   Options options;
-  options.locate = parse_locate(args.value_or("locate", "dag"));
+  // The history DAG only when asked for: online edits are faster walking
+  // from a grid of vertices (the TIN is the same either way).
+  options.locate = parse_locate(args.value_or("locate", "walk"));
   options.seed = args.unsigned_value_or("seed", 1);
   options.record_changes = false;
 
@@ -92,7 +115,7 @@ int replay_command(const std::vector<std::string>& raw) {
 
   const auto replay_start = Clock::now();
   Triangulation tin(options);
-  IdRegistry ids;
+  IdRegistry ids(base.size() + commands.size());
   std::vector<VertexId> base_vertices;  // In file order, for the output.
   if (!base.empty()) {
     std::vector<Point2> xy;
@@ -107,7 +130,7 @@ int replay_command(const std::vector<std::string>& raw) {
     }
     for (std::size_t i = 0; i < base.size(); ++i)
       if (!repeated[i]) {
-        ids.name(std::to_string(base[i].line), batch.vertex_of_input[i]);
+        ids.name(ids.entry(std::to_string(base[i].line)), batch.vertex_of_input[i]);
         base_vertices.push_back(batch.vertex_of_input[i]);
       }
   }
@@ -118,19 +141,21 @@ int replay_command(const std::vector<std::string>& raw) {
     };
     switch (command.kind) {
       case EditCommand::Kind::add: {
-        if (ids.live(tin, command.id)) fail("duplicate id '" + command.id + "'");
+        IdRegistry::Entry& name = ids.entry(command.id);
+        if (ids.live(tin, name.second)) fail("duplicate id '" + command.id + "'");
         // The insertion itself finds an existing vertex at (x, y) and then
         // changes nothing; asking find_vertex first would cost a second walk.
         const InsertResult r = tin.insert({command.x, command.y}, command.z);
         if (!r.inserted) fail("the point is already in the TIN as id '" + ids.id_of(r.vertex) + "'");
-        ids.name(command.id, r.vertex);
+        ids.name(name, r.vertex);
         ++adds;
         break;
       }
       case EditCommand::Kind::remove: {
-        const auto v = ids.live(tin, command.id);
-        if (!v) fail(ids.known(command.id) ? "id '" + command.id + "' is not in the TIN (removed or undone)"
-                                           : "unknown id '" + command.id + "'");
+        const IdRegistry::Entry* name = ids.find(command.id);
+        const auto v = name ? ids.live(tin, name->second) : std::nullopt;
+        if (!v) fail(name ? "id '" + command.id + "' is not in the TIN (removed or undone)"
+                          : "unknown id '" + command.id + "'");
         tin.remove(*v);
         ++removes;
         break;
