@@ -5,3 +5,5 @@ tin_add_test(test_triangulation_cgal SOURCES test_triangulation_cgal.cpp LIBS ti
 tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)
 # The editing layer over the core (keyed edits, mirror, sync, edit scripts).
 tin_add_test(test_editing SOURCES test_editing.cpp LIBS tin_editing)
+tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_core)
+tin_add_test(test_walk_starts SOURCES test_walk_starts.cpp LIBS tin_core)

@@ -43,7 +43,8 @@ namespace tin {
 enum class LocateMethod : std::uint8_t {
   history_dag,  // Guibas-Knuth-Sharir history graph: online, no advance knowledge.
   bucketing,    // Conflict lists of the points of a batch known in advance.
-  walk,         // Visibility walk from the last triangle touched (fast with spatial order).
+  walk,         // Visibility walk: in a batch from the last triangle touched (fast with spatial
+                // order), online from a vertex near the point (a grid of vertices, walk_starts.hpp).
 };
 
 // The order in which insert_batch() inserts its points.
@@ -53,6 +54,16 @@ enum class InsertionOrder : std::uint8_t {
   random,     // A uniformly random permutation drawn from Options::seed.
   given,      // The order of the input (the paper's sorted experiments need it).
   spatial,    // Biased randomized insertion order, rounds sorted along a Hilbert curve.
+};
+
+// How remove() finds D_Gamma, the Delaunay triangulation of the polygon of a
+// removed vertex's neighbours. Both give the same triangles and the same swaps
+// (D_Gamma is unique under the perturbation); they differ in cost only.
+enum class RemovalMethod : std::uint8_t {
+  automatic,           // Without the history DAG, a star of at most 10 vertices (and at most one frame
+                       // vertex) is triangulated in place by cutting ears with empty circles; otherwise
+                       // as star_triangulation.
+  star_triangulation,  // Always the paper's way: the star's vertices inserted into a scratch triangulation.
 };
 
 struct Options {
@@ -68,6 +79,7 @@ struct Options {
   // the live points (Section 4), so that its depth stays O(log n) under long
   // sequences of insertions and deletions. Undo survives it.
   bool reorganize = true;
+  RemovalMethod removal = RemovalMethod::automatic;
 };
 
 // The outcome of inserting one point. When a vertex with the same (x, y)
@@ -121,6 +133,7 @@ struct ValidationReport {
 class HistoryDag;
 class PointBuckets;
 class Journal;
+class WalkStarts;
 
 class Triangulation {
  public:
@@ -224,6 +237,8 @@ class Triangulation {
   InsertResult insert_vertex(VertexId v, const Location& where);
   Location locate_vertex(VertexId v);
   Location walk(const Point2& p, TriangleId start, std::uint64_t* moves) const;
+  TriangleId walk_start(const Point2& p) const;  // Near p from walk_starts_, else the last triangle.
+  void rebuild_walk_starts();
   Location classify(TriangleId t, const Point2& p) const;
   TriangleId make_triangle(VertexId a, VertexId b, VertexId c);
   void release_triangle(TriangleId t);
@@ -238,6 +253,9 @@ class Triangulation {
   void merge_edge(VertexId p, VertexId a, VertexId b);
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
   void remove_vertex(VertexId p);
+  bool star_delaunay_by_ears();           // D_Gamma of removal_scratch_->gamma, in place; false: not found.
+  void star_delaunay_by_insertion();      // D_Gamma by the paper's scratch triangulation.
+  void unswap_star(VertexId p);           // UnSwap along D_Gamma, then the final merge.
   void redistribute(std::span<const TriangleId> old, std::span<const TriangleId> created, VertexId inserted);
   void relabel_vertex(VertexId from, VertexId to);
   void apply(const Change& change);
@@ -266,6 +284,7 @@ class Triangulation {
 
   std::unique_ptr<HistoryDag> dag_;
   std::unique_ptr<PointBuckets> buckets_;
+  std::unique_ptr<WalkStarts> walk_starts_;  // LocateMethod::walk: where online insertions start walking.
   std::unique_ptr<Journal> journal_;
   std::uint64_t requests_ = 0;                    // t: insertions and deletions requested so far.
   std::uint64_t requests_at_reorganization_ = 0;  // t0.
