@@ -42,7 +42,6 @@ std::set<CoordinateTriangle> fresh_triangles(const std::vector<Point2>& points) 
   return triangles_of(fresh);
 }
 
-void observe(void* mirror, const Triangulation& tin) { static_cast<MeshMirror*>(mirror)->apply(tin); }
 
 // A small integer lattice makes cocircular and collinear points common.
 Point2 lattice_point(std::mt19937_64& random) {
@@ -54,7 +53,7 @@ TEST(EditableTin, RandomEditsUndoAndRestoreMatchFreshBuilds) {
   for (LocateMethod method : {LocateMethod::history_dag, LocateMethod::walk}) {
     EditableTin tin({.locate = method, .seed = 3});
     MeshMirror mirror;
-    tin.set_update_observer(&observe, &mirror);
+    tin.set_update_observer(&MeshMirror::follow, &mirror);
     std::mt19937_64 random(11);
     std::map<std::uint64_t, std::map<std::string, Point2>> live_at_version;  // What each version holds.
     std::map<std::string, Point2> live;
@@ -144,7 +143,7 @@ TEST(EditableTin, HistoryIsBoundedByTheCoresVersions) {
 TEST(PointSetSync, ReplacedPointSetsGiveWhatAFreshBuildGives) {
   EditableTin tin({.locate = LocateMethod::history_dag});
   MeshMirror mirror;
-  tin.set_update_observer(&observe, &mirror);
+  tin.set_update_observer(&MeshMirror::follow, &mirror);
   PointSetSync sync(tin, /*rebuild_fraction=*/0.5);
   std::mt19937_64 random(5);
   std::vector<KeyedPoint> set;

@@ -25,7 +25,11 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
   std::vector<Point2> xy(points.size());
   std::vector<double> z(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) xy[i] = points[i].xy, z[i] = points[i].z;
+  // Nobody needs the batch's list of changed triangles (observers start
+  // from the whole mesh), and sorting it would cost more than the build.
+  tin_.set_record_changes(false);
   const BatchResult batch = tin_.insert_batch(xy, z);
+  tin_.set_record_changes(true);
   std::vector<std::size_t> duplicates;
   duplicates.reserve(batch.duplicates.size());
   for (const DuplicatePoint& d : batch.duplicates) duplicates.push_back(d.input_index);
@@ -40,7 +44,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
   first_version_ = 0;
   current_ = 0;
   batch_depth_ = 0;
-  notify();
+  notify(/*rebuilt=*/true);
   return duplicates;
 }
 

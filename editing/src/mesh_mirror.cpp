@@ -14,9 +14,11 @@ void MeshMirror::rebuild(const Triangulation& tin) {
   clear();
   cell_of_slot_.assign(tin.triangle_slot_count(), kNoCell);
   cells_.reserve(tin.finite_triangle_count());
+  slot_of_cell_.reserve(tin.finite_triangle_count());
   for (std::uint32_t s = 0; s < tin.triangle_slot_count(); ++s)
     if (tin.is_finite(TriangleId(s))) add_slot(tin, s);
   dirty_.cells.clear();
+  dirty_.everything = true;
 }
 
 void MeshMirror::remove_slot(std::uint32_t slot) {

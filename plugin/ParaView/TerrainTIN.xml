@@ -52,15 +52,16 @@
       </StringVectorProperty>
 
       <IntVectorProperty name="LocateMethod" command="SetLocateMethod"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="History DAG" />
           <Entry value="1" text="Walk" />
           <Entry value="2" text="Bucketing" />
         </EnumerationDomain>
         <Documentation>
-          Point location: the history DAG (O(log n) per edit, the default), a walk from the last
-          triangle (the fastest build, slower edits), or bucketing (conflict lists for the build).
+          Point location: the paper's history DAG (O(log n) expected per edit), walking (a
+          spatial-order build, then walks from a grid of vertices near each edit: the default and
+          the fastest), or bucketing (conflict lists for the build). The TIN is the same.
         </Documentation>
       </IntVectorProperty>
 
@@ -68,8 +69,8 @@
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Rebuild the history DAG when the edits since the last rebuild outnumber the points, so
-          that it stays shallow under long editing.
+          With the history DAG: rebuild it when the edits since the last rebuild outnumber the
+          points, so that it stays shallow under long editing.
         </Documentation>
       </IntVectorProperty>
 

@@ -149,17 +149,11 @@ struct vtkTerrainTIN::Internals
     this->Aspect.array->SetName("Aspect");
   }
 
-  static void Observe(void* self, const tin::Triangulation& tin)
-  {
-    static_cast<Internals*>(self)->Mirror.apply(tin);
-  }
-
   bool Built() const { return this->Tin != nullptr; }
 
   // A build numbers the rows as the input does: row i is input point i.
   void StartRowsFromInput()
   {
-    this->Mirror.clear();
     vtkPoints* source = this->CurrentInput->GetPoints();
     const vtkIdType n = this->CurrentInput->GetNumberOfPoints();
     this->RowPoints->SetNumberOfPoints(n);
@@ -518,7 +512,7 @@ int vtkTerrainTIN::RequestData(
       options.reorganize = this->Reorganize;
       options.max_versions = static_cast<std::size_t>(std::max<vtkIdType>(this->MaxVersions, 0));
       in.Tin = std::make_unique<tin::editing::EditableTin>(options);
-      in.Tin->set_update_observer(&Internals::Observe, &in);
+      in.Tin->set_update_observer(&tin::editing::MeshMirror::follow, &in.Mirror);
       in.Sync = std::make_unique<tin::editing::PointSetSync>(*in.Tin, this->RebuildFraction);
       in.Sync->set_row_assigner([&in](const KeyedPoint& p) { return in.AppendInputRow(p.row); });
       in.Sync->set_rebuild_listener([&in] { in.StartRowsFromInput(); });

@@ -54,9 +54,9 @@ public:
 
   enum LocateMethods
   {
-    HISTORY_DAG = 0, ///< Guibas-Knuth-Sharir history DAG: O(log n) per online edit (default).
-    WALK = 1,        ///< Walk from the last triangle: fastest build, O(sqrt n) per random edit.
-    BUCKETING = 2    ///< Conflict lists for the build, then walking.
+    HISTORY_DAG = 0, ///< Guibas-Knuth-Sharir history DAG (the paper's): O(log n) expected per edit.
+    WALK = 1, ///< Spatial-order build, then walks from a grid of vertices near each edit (default, fastest).
+    BUCKETING = 2 ///< Conflict lists for the build, then walking.
   };
   enum DuplicatePolicies
   {
@@ -85,7 +85,8 @@ public:
 
   ///@{
   /**
-   * Point location, default HISTORY_DAG (see LocateMethods).
+   * Point location, default WALK (see LocateMethods). Every method gives the
+   * same TIN; they differ in speed and in the statistics.
    */
   vtkSetClampMacro(LocateMethod, int, HISTORY_DAG, BUCKETING);
   vtkGetMacro(LocateMethod, int);
@@ -196,7 +197,7 @@ private:
 
   std::string ElevationArrayName;
   std::string IdArrayName;
-  int LocateMethod = HISTORY_DAG;
+  int LocateMethod = WALK;
   bool Reorganize = true;
   int DuplicatePolicy = KEEP_FIRST;
   double RebuildFraction = 0.1;

@@ -213,6 +213,13 @@ class Triangulation {
   const Statistics& statistics() const { return stats_; }
   const UpdateDelta& last_update() const { return last_update_; }
   const Options& options() const { return options_; }
+  // Switches change recording (Options::record_changes) between updates, so
+  // that a bulk load nobody watches skips it (its consumers start from the
+  // whole mesh) and later edits are recorded again. last_update() is cleared.
+  void set_record_changes(bool record) {
+    options_.record_changes = record;
+    last_update_ = {};
+  }
   MemoryUsage memory_usage() const;
 
   // Checks topology (neighbour symmetry, counter-clockwise orientation, the

@@ -91,10 +91,11 @@ class EditableTin {
   VertexId vertex_of(const PointKey& key) const;
   const PointKey& key_of(VertexId v) const { return key_of_vertex_[v.value()]; }
   std::uint64_t row_of(VertexId v) const { return row_of_vertex_[v.value()]; }
-  // The finite triangles each core update of the last call destroyed and
-  // created are handed to this observer (a MeshMirror), update by update, so
-  // that it can follow an edit made of several core updates.
-  using UpdateObserver = void (*)(void* context, const Triangulation&);
+  // An observer (a MeshMirror) is told of every core update, one by one, so
+  // that it can follow an edit made of several: `rebuilt` after a load (the
+  // mesh is new: start from it whole; last_update() is empty), else the
+  // update's last_update().
+  using UpdateObserver = void (*)(void* context, const Triangulation&, bool rebuilt);
   void set_update_observer(UpdateObserver observer, void* context) {
     observer_ = observer;
     observer_context_ = context;
@@ -114,8 +115,8 @@ class EditableTin {
   };
 
   VertexId insert_point(const KeyedPoint& point, EditResult& result);
-  void notify() {
-    if (observer_) observer_(observer_context_, tin_);
+  void notify(bool rebuilt = false) {
+    if (observer_) observer_(observer_context_, tin_, rebuilt);
   }
   void open_version();
   void close_version();

@@ -27,6 +27,11 @@ class MeshMirror {
   void apply(const Triangulation& tin);
   // Starts from the triangulation's current finite triangles, in slot order.
   void rebuild(const Triangulation& tin);
+  // An EditableTin's observer: rebuild() or apply() as the update says.
+  static void follow(void* mirror, const Triangulation& tin, bool rebuilt) {
+    auto* self = static_cast<MeshMirror*>(mirror);
+    rebuilt ? self->rebuild(tin) : self->apply(tin);
+  }
 
   std::size_t size() const { return cells_.size(); }
   // Cell c: the triangle's vertices, counter-clockwise.
