@@ -18,12 +18,17 @@ paraview_plugin_scan(
 
 # The plugin goes to build/lib/paraview-5.11/plugins/TerrainTIN/ (and, with
 # `cmake --install`, to PREFIX/lib/paraview-5.11/plugins/TerrainTIN/):
-# point PV_PLUGIN_PATH there, or load it with LoadPlugin().
+# point PV_PLUGIN_PATH there (ParaView then loads it at start-up), or load it
+# with LoadPlugin() or Tools > Manage Plugins.
 paraview_plugin_build(
   PLUGINS ${tin_plugins}
   RUNTIME_DESTINATION bin
   LIBRARY_DESTINATION lib
-  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+  # A plugin configuration file beside it: PV_PLUGIN_CONFIG_FILE pointing
+  # there lists the plugin in Tools > Manage Plugins, loaded at start-up.
+  PLUGINS_FILE_NAME "TerrainTIN.plugins.xml"
+  AUTOLOAD ${tin_plugins})
 
 set(TIN_PARAVIEW_PLUGIN_DIR
   "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TerrainTIN"

@@ -44,6 +44,17 @@ cmake --build build -j2 | { grep -Ev '^\[[0-9]+/[0-9]+\] ' || true; }
 
 if [ "${1:-}" = "--build-only" ]; then exit 0; fi
 
+# The ParaView plugin, installed under PREFIX/lib/paraview-5.11/plugins
+# (PREFIX: $TIN_PREFIX, default /usr/local).
+prefix="${TIN_PREFIX:-/usr/local}"
+sudo=""
+if [ ! -w "$prefix" ] && [ "$(id -u)" != 0 ]; then sudo="sudo"; fi
+$sudo cmake --install build --prefix "$prefix" >/dev/null
+plugins="$prefix/lib/paraview-5.11/plugins"
+echo "setup: the ParaView plugin is in $plugins/TerrainTIN; to load it at start-up:"
+echo "         export PV_PLUGIN_PATH=$plugins/TerrainTIN"
+echo "       or, to list it in Tools > Manage Plugins: export PV_PLUGIN_CONFIG_FILE=$plugins/TerrainTIN.plugins.xml"
+
 # The main job: the default terrain (a fractal surface sampled at 200 000
 # irregular points) to a TIN.
 mkdir -p build/data out

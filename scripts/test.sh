@@ -11,7 +11,7 @@ ctest --test-dir build --output-on-failure -j2
 
 if [ ! -f build-sanitize/CMakeCache.txt ]; then
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTIN_SANITIZE=ON \
-        -DTIN_BUILD_TOOLS=OFF -DTIN_BUILD_BENCH=OFF >/dev/null
+        -DTIN_BUILD_TOOLS=OFF -DTIN_BUILD_BENCH=OFF -DTIN_BUILD_PLUGIN=OFF >/dev/null
 fi
 cmake --build build-sanitize -j2 | { grep -Ev '^\[[0-9]+/[0-9]+\] ' || true; }
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

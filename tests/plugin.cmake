@@ -1,7 +1,7 @@
 # The VTK filter (C++), and the ParaView plugin in pvbatch, pvpython, MPI,
 # rendering and the GUI (Python scripts in tests/paraview/).
 tin_add_test(test_terrain_tin_filter SOURCES test_terrain_tin_filter.cpp
-             LIBS TerrainTIN::vtkTerrainTIN VTK::CommonCore VTK::CommonDataModel CGAL)
+             LIBS TerrainTIN::vtkTerrainTIN tin_io VTK::CommonCore VTK::CommonDataModel CGAL)
 
 # The plugin in ParaView's own executables, on a terrain made by data_gen and
 # checked against `tin build` of the same points (which test_cli and the CGAL

@@ -6,6 +6,7 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <array>
 #include <random>
@@ -25,6 +26,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTerrainTIN.h"
+
+#include "tin_io/geographic_frame.hpp"
 
 namespace {
 
@@ -301,6 +304,85 @@ TEST(TerrainTINFilter, DuplicatesKeepTheFirstOrFail) {
   strict->SetInputData(point_set(points));
   strict->Update();
   EXPECT_EQ(strict->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(TerrainTINFilter, LongitudeLatitudeInputIsTriangulatedInTheProjectedPlane) {
+  // Across the antimeridian, longitudes written both ways.
+  std::mt19937_64 random(21);
+  std::uniform_real_distribution<double> lon(179.0, 181.0), lat(-20.0, -18.0);
+  std::vector<std::array<double, 3>> points(3000);
+  for (auto& p : points) {
+    const double l = lon(random);
+    p = {l > 180 ? l - 360 : l, lat(random), 100 + lat(random)};
+  }
+  vtkNew<vtkTerrainTIN> filter;
+  filter->SetCoordinateSystem(vtkTerrainTIN::LONLAT_TRANSVERSE_MERCATOR);
+  filter->SetInputData(point_set(points));
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  // The output points are the input's numbers, bit for bit.
+  for (vtkIdType i = 0; i < vtkIdType(points.size()); ++i) {
+    double p[3];
+    out->GetPoint(i, p);
+    ASSERT_EQ(p[0], points[i][0]);
+    ASSERT_EQ(p[1], points[i][1]);
+  }
+  // The triangles are CGAL's Delaunay triangulation of the projected points.
+  tin::io::PointTable table;
+  for (const auto& p : points) table.x.push_back(p[0]), table.y.push_back(p[1]), table.z.push_back(p[2]);
+  table.source_line.assign(points.size(), 0);
+  tin::io::FrameRequest request;
+  request.geographic = true;
+  const auto fitted = tin::io::CoordinateFrame::fit(request, table, "test");
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Kernel>;
+  CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<Vb>> dt;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    dt.insert(Kernel::Point_2(fitted.working.x[i], fitted.working.y[i]))->info() = i;
+  std::set<Triangle> expected;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    Triangle t;
+    for (int k = 0; k < 3; ++k) t[k] = {points[f->vertex(k)->info()][0], points[f->vertex(k)->info()][1]};
+    expected.insert(canonical(t));
+  }
+  // Orientation is the projected plane's; compare as unoriented corner sets.
+  auto unoriented = [](const std::set<Triangle>& triangles) {
+    std::set<std::array<XY, 3>> result;
+    for (Triangle t : triangles) {
+      std::sort(t.begin(), t.end());
+      result.insert(t);
+    }
+    return result;
+  };
+  EXPECT_EQ(unoriented(triangles_of(out)), unoriented(expected));
+  EXPECT_TRUE(filter->ValidateTIN());
+
+  // An edit in longitude and latitude, and one the frame refuses.
+  const vtkIdType before = filter->GetNumberOfTINPoints();
+  EXPECT_TRUE(filter->AddPoint("new", -179.75, -19.5, 120));
+  EXPECT_FALSE(filter->AddPoint("bad", 180.5, 91.0, 0));
+  filter->Update();
+  EXPECT_EQ(filter->GetNumberOfTINPoints(), before + 1);
+  double p[3];
+  filter->GetOutput()->GetPoint(filter->GetOutput()->GetNumberOfPoints() - 1, p);
+  EXPECT_EQ(p[0], -179.75);
+
+  // Normalized output: the unit square, for float32 rendering.
+  filter->SetOutputCoordinates(vtkTerrainTIN::NORMALIZED_SPACE);
+  filter->Update();
+  double bounds[6];
+  filter->GetOutput()->GetBounds(bounds);
+  EXPECT_GE(bounds[0], 0.0);
+  EXPECT_LE(bounds[1], 1.0);
+  EXPECT_GE(bounds[2], 0.0);
+  EXPECT_LE(bounds[3], 1.0);
+
+  // A latitude beyond the pole is refused, and the previous TIN stays.
+  const auto good = triangles_of(filter->GetOutput());
+  points[4][1] = 95.0;
+  filter->SetInputData(point_set(points));
+  filter->Update();
+  EXPECT_EQ(triangles_of(filter->GetOutput()), good);
 }
 
 }  // namespace

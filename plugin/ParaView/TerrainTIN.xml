@@ -51,6 +51,45 @@
         </Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="CoordinateSystem" command="SetCoordinateSystem"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Projected (x, y as they are)" />
+          <Entry value="1" text="Projected, normalized to the unit square" />
+          <Entry value="2" text="Longitude/latitude: transverse Mercator" />
+          <Entry value="3" text="Longitude/latitude: UTM/UPS" />
+          <Entry value="4" text="Longitude/latitude: local tangent plane" />
+        </EnumerationDomain>
+        <Documentation>
+          How x and y are read. Longitude and latitude (WGS84 degrees, any convention, across the
+          antimeridian too) are projected with GeographicLib and triangulated in the projected
+          plane; then a power-of-two scale maps the data into the unit square, fitted when the TIN
+          is built. Latitudes beyond 90 degrees are errors.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="UTMZone" command="SetUTMZone"
+                            number_of_elements="1" default_values="">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="CoordinateSystem" value="3" />
+        </Hints>
+        <Documentation>The UTM zone (33N, 33S, UPSN, UPSS); empty: the data's standard zone.</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="OutputCoordinates" command="SetOutputCoordinates"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Original" />
+          <Entry value="1" text="Projected" />
+          <Entry value="2" text="Normalized" />
+        </EnumerationDomain>
+        <Documentation>
+          The coordinates of the output points: the input's own (bit for bit), projected (metres),
+          or the unit square (float32 rendering of UTM-size numbers jitters; these do not).
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="LocateMethod" command="SetLocateMethod"
                          number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">

@@ -33,6 +33,8 @@
 #include "tin_editing/point_set_sync.hpp"
 #include "tin_editing/repeats.hpp"
 #include "tin_editing/terrain_attributes.hpp"
+#include "tin_io/errors.hpp"
+#include "tin_io/geographic_frame.hpp"
 
 namespace
 {
@@ -59,7 +61,7 @@ struct ViewedBuffer
 // repeated points become keep-first duplicates.
 tin::editing::PointKey CoordinateKey(double x, double y, std::uint32_t occurrence)
 {
-  char key[2 * sizeof(double) + 12];
+  char key[48]; // 16 bytes of coordinates, then "#" and up to 10 digits.
   std::memcpy(key, &x, sizeof x);
   std::memcpy(key + sizeof x, &y, sizeof y);
   std::size_t size = 2 * sizeof(double);
@@ -136,6 +138,12 @@ struct vtkTerrainTIN::Internals
   ViewedBuffer<double, vtkDoubleArray> Slope;
   ViewedBuffer<double, vtkDoubleArray> Aspect;
 
+  // How input coordinates become the TIN's (fitted when the TIN is built),
+  // and the space of the output rows.
+  tin::io::CoordinateFrame Frame;
+  tin::io::CoordinateSpace OutputSpace = tin::io::CoordinateSpace::original;
+  double HorizontalUnit = 1.0; // Projected length of one working unit, for the slope.
+
   vtkMTimeType InputTime = 0;
   std::string Configuration; // The options a TIN was built with.
   std::string AppliedScript;
@@ -151,6 +159,18 @@ struct vtkTerrainTIN::Internals
 
   bool Built() const { return this->Tin != nullptr; }
 
+  // A row's coordinates: the input's own, or mapped into the output space.
+  void OutputPoint(const double original[3], double row[3]) const
+  {
+    if (this->OutputSpace == tin::io::CoordinateSpace::original)
+    {
+      std::copy(original, original + 3, row);
+      return;
+    }
+    const auto p = this->Frame.forward({ original[0], original[1], original[2] }, this->OutputSpace);
+    row[0] = p.x, row[1] = p.y, row[2] = p.z;
+  }
+
   // A build numbers the rows as the input does: row i is input point i.
   void StartRowsFromInput()
   {
@@ -159,7 +179,9 @@ struct vtkTerrainTIN::Internals
     this->RowPoints->SetNumberOfPoints(n);
     for (vtkIdType i = 0; i < n && source; ++i)
     {
-      this->RowPoints->SetPoint(i, source->GetPoint(i));
+      double row[3];
+      this->OutputPoint(source->GetPoint(i), row);
+      this->RowPoints->SetPoint(i, row);
     }
     this->RowData->DeepCopy(this->CurrentInput->GetPointData());
   }
@@ -167,7 +189,9 @@ struct vtkTerrainTIN::Internals
   // Appends a row for a point of the current input, copying its data.
   vtkIdType AppendInputRow(vtkIdType from)
   {
-    const vtkIdType row = this->RowPoints->InsertNextPoint(this->CurrentInput->GetPoint(from));
+    double coordinates[3];
+    this->OutputPoint(this->CurrentInput->GetPoint(from), coordinates);
+    const vtkIdType row = this->RowPoints->InsertNextPoint(coordinates);
     vtkPointData* source = this->CurrentInput->GetPointData();
     for (int a = 0; a < this->RowData->GetNumberOfArrays(); ++a)
     {
@@ -192,7 +216,10 @@ struct vtkTerrainTIN::Internals
   vtkIdType AppendEditedRow(const std::string& id, double x, double y, double z, const std::string& idArray,
     const std::string& elevationArray)
   {
-    const vtkIdType row = this->RowPoints->InsertNextPoint(x, y, z);
+    const double original[3] = { x, y, z };
+    double coordinates[3];
+    this->OutputPoint(original, coordinates);
+    const vtkIdType row = this->RowPoints->InsertNextPoint(coordinates);
     for (int a = 0; a < this->RowData->GetNumberOfArrays(); ++a)
     {
       this->AppendDefault(this->RowData->GetAbstractArray(a), row, id, z, idArray, elevationArray);
@@ -234,6 +261,24 @@ struct vtkTerrainTIN::Internals
     numbers->InsertTuple(row, tuple.data());
   }
 
+  // An edited point in the TIN's coordinates; false (with the reason) for a
+  // point the frame cannot map (a latitude beyond 90 degrees, say).
+  bool ToWorking(double x, double y, double z, KeyedPoint& point, std::string& problem) const
+  {
+    try
+    {
+      const auto p = this->Frame.forward({ x, y, z }, this->Frame.working_space());
+      point.xy = { p.x, p.y };
+      point.z = p.z;
+      return true;
+    }
+    catch (const tin::io::ParseError& e)
+    {
+      problem = e.reason;
+      return false;
+    }
+  }
+
   // Writes the TIN's triangles into the output arrays: only the cells the
   // edits since the last flush touched, unless the list was rebuilt.
   void FlushCells(bool slopeAspect)
@@ -264,8 +309,12 @@ struct vtkTerrainTIN::Internals
       }
       if (slopeAspect)
       {
+        const double unit = this->HorizontalUnit;
+        auto projected = [&](tin::VertexId v) {
+          return tin::Point2{ tin.point(v).x * unit, tin.point(v).y * unit };
+        };
         const auto attributes = tin::editing::slope_aspect(
-          { tin.point(cell[0]), tin.point(cell[1]), tin.point(cell[2]) },
+          { projected(cell[0]), projected(cell[1]), projected(cell[2]) },
           { tin.elevation(cell[0]), tin.elevation(cell[1]), tin.elevation(cell[2]) });
         this->Slope.values[c] = attributes.slope_degrees;
         this->Aspect.values[c] = attributes.aspect_degrees;
@@ -442,6 +491,42 @@ InputPoints ReadInput(vtkPointSet* input, const std::string& idName, const std::
   }
   return result;
 }
+// What the CoordinateSystem property asks of the geographic frame.
+bool FrameRequestFor(int system, const std::string& zone, tin::io::FrameRequest& request, std::string& problem)
+{
+  request = tin::io::FrameRequest();
+  switch (system)
+  {
+    case vtkTerrainTIN::NORMALIZED:
+      request.normalize = true;
+      break;
+    case vtkTerrainTIN::LONLAT_TRANSVERSE_MERCATOR:
+      request.geographic = true;
+      request.projection = tin::io::ProjectionKind::transverse_mercator;
+      break;
+    case vtkTerrainTIN::LONLAT_UTM:
+      request.geographic = true;
+      request.projection = tin::io::ProjectionKind::utm;
+      if (!zone.empty())
+      {
+        request.utm_zone = tin::io::parse_utm_zone(zone);
+        if (!request.utm_zone)
+        {
+          problem = "UTMZone '" + zone + "' is not a UTM zone (1N to 60S, UPSN, UPSS)";
+          return false;
+        }
+      }
+      break;
+    case vtkTerrainTIN::LONLAT_LOCAL:
+      request.geographic = true;
+      request.projection = tin::io::ProjectionKind::local_cartesian;
+      break;
+    default:
+      break;
+  }
+  return true;
+}
+
 } // namespace
 
 int vtkTerrainTIN::RequestData(
@@ -482,7 +567,8 @@ int vtkTerrainTIN::RequestData(
   const std::string configuration = this->ElevationArrayName + '\n' + this->IdArrayName + '\n' +
     std::to_string(this->LocateMethod) + std::to_string(this->Reorganize) +
     std::to_string(this->DuplicatePolicy) + std::to_string(this->ComputeSlopeAspect) + '\n' +
-    std::to_string(this->MaxVersions);
+    std::to_string(this->MaxVersions) + '\n' + std::to_string(this->CoordinateSystem) + this->UTMZone + '\n' +
+    std::to_string(this->OutputCoordinates);
   const bool rebuild = !in.Built() || configuration != in.Configuration;
   auto fail = [&](const std::string& message) {
     vtkErrorMacro(<< message);
@@ -498,6 +584,58 @@ int vtkTerrainTIN::RequestData(
     {
       return fail(points.problem);
     }
+    // The TIN's coordinates: a frame fitted when the TIN is built, then kept
+    // for every later point (points outside the fitted extent map too).
+    tin::io::CoordinateFrame frame = in.Frame;
+    try
+    {
+      if (rebuild)
+      {
+        frame = tin::io::CoordinateFrame();
+        tin::io::FrameRequest request;
+        if (!FrameRequestFor(this->CoordinateSystem, this->UTMZone, request, points.problem))
+        {
+          return fail(points.problem);
+        }
+        if (request.geographic || request.normalize)
+        {
+          tin::io::PointTable table;
+          table.x.resize(points.points.size());
+          table.y.resize(points.points.size());
+          table.z.resize(points.points.size());
+          table.source_line.resize(points.points.size());
+          for (std::size_t i = 0; i < points.points.size(); ++i)
+          {
+            const KeyedPoint& p = points.points[i];
+            table.x[i] = p.xy.x, table.y[i] = p.xy.y, table.z[i] = p.z, table.source_line[i] = p.row;
+          }
+          if (!table.empty())
+          {
+            const tin::io::FittedFrame fitted = tin::io::CoordinateFrame::fit(request, table, "input");
+            frame = fitted.frame;
+            for (std::size_t i = 0; i < points.points.size(); ++i)
+            {
+              points.points[i].xy = { fitted.working.x[i], fitted.working.y[i] };
+              points.points[i].z = fitted.working.z[i];
+            }
+          }
+        }
+      }
+      else if (frame.geographic() || frame.normalized())
+      {
+        for (KeyedPoint& p : points.points)
+        {
+          const auto working = frame.forward({ p.xy.x, p.xy.y, p.z }, frame.working_space(),
+            { "input", p.row });
+          p.xy = { working.x, working.y };
+          p.z = working.z;
+        }
+      }
+    }
+    catch (const tin::io::ParseError& e)
+    {
+      return fail("input point " + std::to_string(e.line) + ": " + e.reason);
+    }
     this->UpdateProgress(0.1);
     if (this->GetAbortExecute())
     {
@@ -505,6 +643,11 @@ int vtkTerrainTIN::RequestData(
     }
     if (rebuild)
     {
+      in.Frame = frame;
+      in.HorizontalUnit = frame.unit_square() ? frame.unit_square()->side() : 1.0;
+      in.OutputSpace = this->OutputCoordinates == PROJECTED_SPACE ? tin::io::CoordinateSpace::projected
+        : this->OutputCoordinates == NORMALIZED_SPACE           ? tin::io::CoordinateSpace::normalized
+                                                                : tin::io::CoordinateSpace::original;
       tin::Options options;
       options.locate = this->LocateMethod == WALK ? tin::LocateMethod::walk
         : this->LocateMethod == BUCKETING         ? tin::LocateMethod::bucketing
@@ -550,9 +693,23 @@ int vtkTerrainTIN::RequestData(
       const vtkIdType before = in.Tin->version();
       try
       {
+        for (auto& c : commands)
+        {
+          if (c.kind == tin::editing::EditCommand::Kind::add || c.kind == tin::editing::EditCommand::Kind::move)
+          {
+            KeyedPoint working;
+            std::string problem;
+            if (!in.ToWorking(c.x, c.y, c.z, working, problem))
+            {
+              throw tin::editing::EditScriptError(c.line, problem + " in '" + c.text + "'");
+            }
+            c.original = { c.x, c.y, c.z };
+            c.x = working.xy.x, c.y = working.xy.y, c.z = working.z;
+          }
+        }
         tin::editing::apply_edit_script(*in.Tin, commands, [&](const tin::editing::EditCommand& c) {
           return static_cast<std::uint64_t>(in.AppendEditedRow(
-            c.id, c.x, c.y, c.z, this->IdArrayName, this->ElevationArrayName));
+            c.id, c.original[0], c.original[1], c.original[2], this->IdArrayName, this->ElevationArrayName));
         });
         in.LastOperation = "script";
       }
@@ -651,8 +808,16 @@ bool vtkTerrainTIN::AddPoint(const char* id, double x, double y, double z)
     vtkErrorMacro("AddPoint: id '" << id << "' is in the TIN already");
     return false;
   }
-  const vtkIdType row = in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName);
-  const auto result = in.Tin->add({ id, { x, y }, z, static_cast<std::uint64_t>(row) });
+  KeyedPoint point{ id, {}, 0.0, 0 };
+  std::string problem;
+  if (!in.ToWorking(x, y, z, point, problem))
+  {
+    vtkErrorMacro("AddPoint: " << problem);
+    return false;
+  }
+  point.row = static_cast<std::uint64_t>(
+    in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName));
+  const auto result = in.Tin->add(point);
   if (!result)
   {
     vtkErrorMacro("AddPoint: the point (" << x << ", " << y << ") is in the TIN already as id '"
@@ -698,8 +863,16 @@ bool vtkTerrainTIN::MovePoint(const char* id, double x, double y, double z)
     vtkErrorMacro("MovePoint: the coordinates must be finite");
     return false;
   }
-  const vtkIdType row = in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName);
-  const auto result = in.Tin->move({ id, { x, y }, z, static_cast<std::uint64_t>(row) });
+  KeyedPoint point{ id, {}, 0.0, 0 };
+  std::string problem;
+  if (!in.ToWorking(x, y, z, point, problem))
+  {
+    vtkErrorMacro("MovePoint: " << problem);
+    return false;
+  }
+  point.row = static_cast<std::uint64_t>(
+    in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName));
+  const auto result = in.Tin->move(point);
   if (!result)
   {
     vtkErrorMacro("MovePoint: the point (" << x << ", " << y << ") is in the TIN already as id '"

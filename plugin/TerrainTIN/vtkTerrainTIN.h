@@ -58,6 +58,20 @@ public:
     WALK = 1, ///< Spatial-order build, then walks from a grid of vertices near each edit (default, fastest).
     BUCKETING = 2 ///< Conflict lists for the build, then walking.
   };
+  enum CoordinateSystems
+  {
+    PROJECTED = 0,   ///< x, y are plane coordinates (metres, feet), used as they are (default).
+    NORMALIZED = 1,  ///< Plane coordinates, triangulated in the unit square (well-conditioned).
+    LONLAT_TRANSVERSE_MERCATOR = 2, ///< WGS84 longitude, latitude (degrees): transverse Mercator centred on the data.
+    LONLAT_UTM = 3,  ///< Longitude, latitude: UTM/UPS (UTMZone, or the data's standard zone).
+    LONLAT_LOCAL = 4 ///< Longitude, latitude, height: the local tangent plane at the data's centre.
+  };
+  enum OutputSpaces
+  {
+    ORIGINAL = 0, ///< The input's own coordinates, bit for bit (default).
+    PROJECTED_SPACE = 1, ///< Projected coordinates (metres) for longitude/latitude input.
+    NORMALIZED_SPACE = 2 ///< The unit square the TIN is triangulated in (float32 rendering stays exact).
+  };
   enum DuplicatePolicies
   {
     KEEP_FIRST = 0, ///< The first of points with equal x, y is triangulated; the others are reported.
@@ -100,6 +114,37 @@ public:
   vtkSetMacro(Reorganize, bool);
   vtkGetMacro(Reorganize, bool);
   vtkBooleanMacro(Reorganize, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How x and y are read (see CoordinateSystems), default PROJECTED. For
+   * longitude/latitude input the points are projected with GeographicLib and
+   * triangulated in the projected plane (conformal projections keep the
+   * angles that Delaunay maximises); then one power-of-two scale and a
+   * translation, fitted to the data when the TIN is built, map them into
+   * the unit square. Points added later outside that extent map too.
+   */
+  vtkSetClampMacro(CoordinateSystem, int, PROJECTED, LONLAT_LOCAL);
+  vtkGetMacro(CoordinateSystem, int);
+  ///@}
+
+  ///@{
+  /**
+   * The UTM zone for LONLAT_UTM, e.g. "33N", "33S", "UPSN"; empty (default):
+   * the standard zone of the data's centre.
+   */
+  vtkSetStdStringFromCharMacro(UTMZone);
+  vtkGetCharFromStdStringMacro(UTMZone);
+  ///@}
+
+  ///@{
+  /**
+   * The coordinates of the output points (see OutputSpaces), default
+   * ORIGINAL. NORMALIZED_SPACE suits float32 rendering of UTM-size numbers.
+   */
+  vtkSetClampMacro(OutputCoordinates, int, ORIGINAL, NORMALIZED_SPACE);
+  vtkGetMacro(OutputCoordinates, int);
   ///@}
 
   ///@{
@@ -148,7 +193,8 @@ public:
 
   ///@{
   /**
-   * The editing API. Each call changes the TIN at once (one version) and
+   * The editing API. Coordinates are in the input's coordinate system. Each
+   * call changes the TIN at once (one version) and
    * marks the filter modified, so the next update writes the changed
    * triangles only. They need a TIN: call Update() once first. They return
    * false (with an error) when the edit cannot be done: an unknown or
@@ -200,6 +246,9 @@ private:
   int LocateMethod = WALK;
   bool Reorganize = true;
   int DuplicatePolicy = KEEP_FIRST;
+  int CoordinateSystem = PROJECTED;
+  std::string UTMZone;
+  int OutputCoordinates = ORIGINAL;
   double RebuildFraction = 0.1;
   bool ComputeSlopeAspect = true;
   vtkIdType MaxVersions = 100000;

@@ -9,6 +9,7 @@
 // Coordinates: x (easting-like), then y (northing-like), then z (elevation).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -26,6 +27,9 @@ struct EditCommand {
   Kind kind = Kind::add;
   std::string id;              // add, remove, move
   double x = 0, y = 0, z = 0;  // add, move
+  // add, move: the coordinates as written, when a caller maps x, y, z into
+  // another space before applying (the VTK filter's geographic input).
+  std::array<double, 3> original{};
   std::uint64_t steps = 1;     // undo, redo
   std::size_t line = 0;        // 1-based line in the script
   std::string text;            // The line as written (comment and blanks trimmed), for messages.
