@@ -127,6 +127,20 @@ void edit_latency(std::size_t n, Json& json) {
   }
   const double api_s = seconds_since(start) / edits;
 
+  // Through the pipeline: lines appended to the edit script property.
+  std::string script;
+  start = Clock::now();
+  for (int e = 0; e < edits; e += 2) {
+    const std::string id = "script" + std::to_string(e);
+    script += "add " + id + " " + std::to_string(unit(random)) + " " + std::to_string(unit(random)) + " 0.5\n";
+    filter->SetEditScript(script.c_str());
+    filter->Update();
+    script += "remove " + id + "\n";
+    filter->SetEditScript(script.c_str());
+    filter->Update();
+  }
+  const double script_s = seconds_since(start) / edits;
+
   // Through a changed input: one point moved in the input's array.
   const int input_edits = 10;
   start = Clock::now();
@@ -139,11 +153,12 @@ void edit_latency(std::size_t n, Json& json) {
   const double input_s = seconds_since(start) / input_edits;
 
   std::printf("edits on %zu points: rebuild %.3f s | editing API %.3f ms per edit (with Update) | "
-              "changed input %.1f ms per edit | rebuild / API = %.0fx\n",
-              n, build_s, api_s * 1e3, input_s * 1e3, build_s / api_s);
+              "edit script %.3f ms per edit | changed input %.1f ms per edit | rebuild / API = %.0fx\n",
+              n, build_s, api_s * 1e3, script_s * 1e3, input_s * 1e3, build_s / api_s);
   const std::string key = "edit_" + std::to_string(n);
   json.add(key + "_rebuild_s", build_s);
   json.add(key + "_api_ms", api_s * 1e3);
+  json.add(key + "_script_ms", script_s * 1e3);
   json.add(key + "_changed_input_ms", input_s * 1e3);
 }
 

@@ -29,9 +29,9 @@ std::string_view trimmed(std::string_view text) {
 EditScriptError::EditScriptError(std::size_t line_number, std::string why)
     : std::runtime_error(std::to_string(line_number) + ": " + why), line(line_number), reason(std::move(why)) {}
 
-std::vector<EditCommand> parse_edit_script(std::string_view script) {
+std::vector<EditCommand> parse_edit_script(std::string_view script, std::size_t first_line) {
   std::vector<EditCommand> commands;
-  std::size_t line = 0;
+  std::size_t line = first_line - 1;
   for (std::size_t start = 0; start <= script.size();) {
     const std::size_t end = std::min(script.find('\n', start), script.size());
     ++line;

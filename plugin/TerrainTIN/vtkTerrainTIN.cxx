@@ -147,6 +147,7 @@ struct vtkTerrainTIN::Internals
   vtkMTimeType InputTime = 0;
   std::string Configuration; // The options a TIN was built with.
   std::string AppliedScript;
+  std::size_t AppliedScriptLines = 0; // Its line count.
   tin::editing::SyncReport LastSync;
   std::string LastOperation = "none";
 
@@ -677,19 +678,22 @@ int vtkTerrainTIN::RequestData(
 
   if (this->EditScript != in.AppliedScript)
   {
-    // Lines appended to the script applied last apply on their own; any
-    // other change applies the whole script.
-    std::size_t appliedLines = 0;
+    // Lines appended to the script applied last apply on their own (only
+    // they are parsed); any other change applies the whole script.
+    std::size_t applied = 0, appliedLines = 0;
     if (!in.AppliedScript.empty() && in.AppliedScript.back() == '\n' &&
       this->EditScript.compare(0, in.AppliedScript.size(), in.AppliedScript) == 0)
     {
-      appliedLines = static_cast<std::size_t>(std::count(in.AppliedScript.begin(), in.AppliedScript.end(), '\n'));
+      applied = in.AppliedScript.size();
+      appliedLines = in.AppliedScriptLines;
     }
     in.AppliedScript = this->EditScript;
+    in.AppliedScriptLines = appliedLines +
+      static_cast<std::size_t>(std::count(this->EditScript.begin() + applied, this->EditScript.end(), '\n'));
     try
     {
-      auto commands = tin::editing::parse_edit_script(this->EditScript);
-      std::erase_if(commands, [&](const tin::editing::EditCommand& c) { return c.line <= appliedLines; });
+      auto commands = tin::editing::parse_edit_script(
+        std::string_view(this->EditScript).substr(applied), appliedLines + 1);
       const vtkIdType before = in.Tin->version();
       try
       {

@@ -49,7 +49,8 @@ struct EditScriptError : std::runtime_error {
 //   x 'nan' is not finite
 //   the step count '0' is not a positive whole number
 //   unknown command 'drop' (add, remove, move, undo, redo)
-std::vector<EditCommand> parse_edit_script(std::string_view text);
+// `first_line` numbers the text's first line (a script parsed in pieces).
+std::vector<EditCommand> parse_edit_script(std::string_view text, std::size_t first_line = 1);
 
 // Counts of what apply_edit_script() did.
 struct ScriptCounts {
