@@ -18,6 +18,7 @@ option(TIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIN_BUILD_BENCH "Build the benchmarks (needs CGAL)" ON)
 option(TIN_BUILD_TOOLS "Build the CLI and data generators" ON)
 option(TIN_BUILD_PLUGIN "Build the VTK filter and ParaView plugin (needs ParaView 5.11)" ON)
+option(TIN_BUILD_VTK_MODULE "Build the VTK filter alone, as a plain VTK module, against any VTK >= 9.1 (VTK_DIR)" OFF)
 option(TIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(TIN_SANITIZE)
@@ -37,14 +38,22 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT TIN_SANITIZE)
   endif()
 endif()
 
-if(TIN_BUILD_PLUGIN)
-  # The plugin is a shared library that links the static core.
+if(TIN_BUILD_PLUGIN AND TIN_BUILD_VTK_MODULE)
+  message(FATAL_ERROR "TIN_BUILD_VTK_MODULE builds the filter without ParaView: set TIN_BUILD_PLUGIN=OFF")
+endif()
+if(TIN_BUILD_PLUGIN OR TIN_BUILD_VTK_MODULE)
+  # The filter is a shared library that links the static core.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+if(TIN_BUILD_PLUGIN)
   # ParaView 5.11 and its own VTK 9.2 (plugin/CMakeLists.txt says why).
   # Without components its config asks for Qt5, which a headless build does
   # not need. Only Debian's python sees /usr/lib/python3/dist-packages.
   set(Python3_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "The Python that ParaView's CMake config uses")
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
+elseif(TIN_BUILD_VTK_MODULE)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore
+                                          ParallelCore)
 endif()
 
 add_subdirectory(core)
@@ -57,6 +66,8 @@ endif()
 
 if(TIN_BUILD_PLUGIN)
   add_subdirectory(plugin)
+elseif(TIN_BUILD_VTK_MODULE)
+  add_subdirectory(plugin/vtk_module)
 endif()
 
 if(TIN_BUILD_TESTS)
