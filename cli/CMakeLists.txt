@@ -7,6 +7,7 @@ add_executable(tin
   replay_command.cpp
   edit_script.cpp
   mesh_export.cpp
+  point_input_options.cpp
   experiments_command.cpp
 )
 target_link_libraries(tin PRIVATE tin_core tin_io tin_experiments)

@@ -1,5 +1,7 @@
 // tin build INPUT -o OUTPUT: a point file to a TIN mesh in one batch.
+#include <algorithm>
 #include <chrono>
+#include <set>
 #include <cstdio>
 #include <iostream>
 #include <filesystem>
@@ -10,25 +12,29 @@
 #include "commands.hpp"
 #include "json_writer.hpp"
 #include "mesh_export.hpp"
+#include "point_input_options.hpp"
 #include "tin/triangulation.hpp"
 #include "tin_io/errors.hpp"
 #include "tin_io/mesh.hpp"
 #include "tin_io/mesh_format.hpp"
 #include "tin_io/mesh_writer.hpp"
-#include "tin_io/point_reader.hpp"
+#include "tin_io/point_input.hpp"
 
 namespace tin::cli {
 
 const char* const kBuildUsage =
-    "usage: tin build INPUT -o OUTPUT [options]\n"
-    "  INPUT              text, one point per line: x y [z], blanks or commas, '#' comments\n"
+    "usage: tin build INPUT... -o OUTPUT [options]\n"
+    "  INPUT...           point files, merged in the order given; the format by extension or --format\n"
     "  -o, --output FILE  the TIN: .off, .ply or .obj (written to a temporary file, then renamed)\n"
-    "  --locate METHOD    dag (history DAG, default), bucket (conflict lists) or walk\n"
+    "  --locate METHOD    walk (default: the fastest exact build), dag (history DAG) or bucket\n"
+    "                     (conflict lists), the paper's methods\n"
     "  --order ORDER      random, given (file order) or spatial (BRIO along a Hilbert curve);\n"
     "                     default: random for dag and bucket, spatial for walk\n"
     "  --seed N           seed of the random orders (default 1)\n"
-    "  --duplicates POLICY  keep-first (default: keep the first, report the others) or error\n"
-    "  --stats            print statistics as one JSON object on stdout\n";
+    "  --duplicates POLICY  points with equal x and y: keep-first (default; the others reported),\n"
+    "                     keep-last (the last one's z), average (the mean z of all) or error\n"
+    "  --stats            print statistics as one JSON object on stdout\n"
+    "input options:\n";
 
 namespace {
 
@@ -53,72 +59,137 @@ const char* order_name(InsertionOrder order, LocateMethod method) {
   }
 }
 
+// The merged points of all inputs, and where each input's points start, so
+// that a message can name the file and line of any point.
+struct MergedInput {
+  std::vector<std::filesystem::path> paths;
+  std::vector<std::size_t> first_point;  // per input, into table
+  io::PointTable table;
+
+  std::size_t input_of(std::size_t point) const {
+    const auto after = std::upper_bound(first_point.begin(), first_point.end(), point);
+    return static_cast<std::size_t>(after - first_point.begin()) - 1;
+  }
+  std::string path_of(std::size_t point) const { return paths[input_of(point)].string(); }
+  std::string where(std::size_t point) const {
+    return path_of(point) + ":" + std::to_string(table.source_line[point]);
+  }
+};
+
+enum class DuplicatePolicy { keep_first, keep_last, average, error };
+
+DuplicatePolicy parse_duplicates(const std::string& name) {
+  if (name == "keep-first") return DuplicatePolicy::keep_first;
+  if (name == "keep-last") return DuplicatePolicy::keep_last;
+  if (name == "average") return DuplicatePolicy::average;
+  if (name == "error") return DuplicatePolicy::error;
+  throw UsageError("--duplicates takes keep-first, keep-last, average or error, not '" + name + "'");
+}
+
+// "line 2" when both points are in the same file, else "other.xyz:2".
+std::string other_point(const MergedInput& in, std::size_t point, std::size_t other) {
+  if (in.input_of(point) == in.input_of(other)) return "line " + std::to_string(in.table.source_line[other]);
+  return in.where(other);
+}
+
 }  // namespace
 
 int build_command(const std::vector<std::string>& raw) {
   if (!raw.empty() && (raw[0] == "--help" || raw[0] == "-h")) {
     std::fputs(kBuildUsage, stdout);
+    std::fputs(kPointInputUsage, stdout);
     return 0;
   }
-  const Arguments args(raw, {"output", "locate", "order", "seed", "duplicates"}, {"stats"});
-  if (args.positional().size() != 1) throw UsageError(std::string("expected one INPUT file\n") + kBuildUsage);
-  const std::filesystem::path input = args.positional()[0];
+  std::set<std::string> valued = point_input_option_names();
+  valued.insert({"output", "locate", "order", "seed", "duplicates"});
+  const Arguments args(raw, valued, {"stats"});
+  if (args.positional().empty()) throw UsageError(std::string("expected an INPUT file\n") + kBuildUsage);
   const auto output_arg = args.value("output");
   if (!output_arg) throw UsageError(std::string("missing -o OUTPUT\n") + kBuildUsage);
   const std::filesystem::path output = *output_arg;
-  const std::string locate_name = args.value_or("locate", "dag");
+  const std::string locate_name = args.value_or("locate", "walk");
   Options options;
   options.locate = parse_locate(locate_name);
   options.seed = args.unsigned_value_or("seed", 1);
   options.record_changes = false;  // Nobody watches a batch build,
   options.max_versions = 0;        // and nobody undoes it.
   const InsertionOrder order = args.value("order") ? parse_order(*args.value("order")) : InsertionOrder::automatic;
-  const std::string duplicate_policy = args.value_or("duplicates", "keep-first");
-  if (duplicate_policy != "keep-first" && duplicate_policy != "error")
-    throw UsageError("--duplicates takes keep-first or error, not '" + duplicate_policy + "'");
+  const DuplicatePolicy duplicate_policy = parse_duplicates(args.value_or("duplicates", "keep-first"));
   const io::MeshFormat format = output_format(output);  // Fail before any work.
+  const io::PointReadOptions read_options = point_read_options(args);
+  for (const std::string& input : args.positional())
+    io::resolve_point_format(input, read_options);  // An unknown extension fails before any work too.
 
   const auto read_start = Clock::now();
-  const std::vector<io::PointRecord> records = io::read_points(input);
-  std::vector<Point2> xy(records.size());
-  std::vector<double> z(records.size());
-  for (std::size_t i = 0; i < records.size(); ++i) xy[i] = {records[i].x, records[i].y}, z[i] = records[i].z;
+  MergedInput in;
+  for (const std::string& input : args.positional()) {
+    in.paths.push_back(input);
+    in.first_point.push_back(in.table.size());
+    io::PointTable table = io::read_point_table(input, read_options);
+    if (in.paths.size() == 1)
+      in.table = std::move(table);
+    else
+      io::append_points(in.table, std::move(table));
+  }
+  const io::PointTable& points = in.table;
+  std::vector<Point2> xy(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) xy[i] = {points.x[i], points.y[i]};
   const double read_s = seconds_since(read_start);
 
   const auto triangulate_start = Clock::now();
   Triangulation tin(options);
-  const BatchResult batch = tin.insert_batch(xy, z, order);
+  const BatchResult batch = tin.insert_batch(xy, points.z, order);
   const double triangulate_s = seconds_since(triangulate_start);
 
-  std::vector<std::size_t> line_of_vertex;  // The line of each vertex's first point.
+  // The first point of each vertex; for keep-last and average, the z that
+  // the vertex gets in the output.
+  std::vector<std::size_t> first_of_vertex;
+  std::vector<double> z_of_vertex;
+  std::vector<std::uint32_t> points_of_vertex;
   if (!batch.duplicates.empty()) {
-    line_of_vertex.assign(tin.vertex_slot_count(), 0);
-    for (std::size_t i = records.size(); i-- > 0;) line_of_vertex[batch.vertex_of_input[i].value()] = records[i].line;
+    first_of_vertex.assign(tin.vertex_slot_count(), 0);
+    for (std::size_t i = points.size(); i-- > 0;) first_of_vertex[batch.vertex_of_input[i].value()] = i;
+    if (duplicate_policy == DuplicatePolicy::keep_last || duplicate_policy == DuplicatePolicy::average) {
+      z_of_vertex.assign(tin.vertex_slot_count(), 0.0);
+      points_of_vertex.assign(tin.vertex_slot_count(), 0);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::uint32_t v = batch.vertex_of_input[i].value();
+        z_of_vertex[v] = duplicate_policy == DuplicatePolicy::keep_last ? points.z[i] : z_of_vertex[v] + points.z[i];
+        ++points_of_vertex[v];
+      }
+      if (duplicate_policy == DuplicatePolicy::average)
+        for (std::size_t v = 0; v < z_of_vertex.size(); ++v)
+          if (points_of_vertex[v] > 1) z_of_vertex[v] /= points_of_vertex[v];
+    }
   }
+  const char* const fate = duplicate_policy == DuplicatePolicy::keep_first  ? "ignored (the first is kept)"
+                           : duplicate_policy == DuplicatePolicy::keep_last ? "replaces it (the last is kept)"
+                                                                             : "averaged with it (mean z)";
   for (std::size_t k = 0; k < batch.duplicates.size(); ++k) {
     const DuplicatePoint& d = batch.duplicates[k];
-    const std::size_t line = records[d.input_index].line;
-    const std::size_t kept_line = line_of_vertex[d.kept.value()];
-    if (duplicate_policy == "error")
-      throw io::ParseError(input.string(), line,
-                           "duplicate point: same x and y as line " + std::to_string(kept_line));
+    const std::size_t first = first_of_vertex[d.kept.value()];
+    if (duplicate_policy == DuplicatePolicy::error)
+      throw io::ParseError(in.path_of(d.input_index), points.source_line[d.input_index],
+                           "duplicate point: same x and y as " + other_point(in, d.input_index, first));
     if (k < 10)
-      std::fprintf(stderr, "tin build: %s:%zu: duplicate of line %zu ignored (the first is kept)\n",
-                   input.string().c_str(), line, kept_line);
+      std::fprintf(stderr, "tin build: %s: duplicate of %s %s\n", in.where(d.input_index).c_str(),
+                   other_point(in, d.input_index, first).c_str(), fate);
   }
   if (batch.duplicates.size() > 10)
-    std::fprintf(stderr, "tin build: %zu duplicate points ignored in all\n", batch.duplicates.size());
+    std::fprintf(stderr, "tin build: %zu duplicate points in all\n", batch.duplicates.size());
 
   const auto write_start = Clock::now();
   // Vertices in input order (the first of equal points), so that vertex i of
   // the mesh is the i-th distinct point of the file.
-  std::vector<bool> repeated(records.size(), false);
+  std::vector<bool> repeated(points.size(), false);
   for (const DuplicatePoint& d : batch.duplicates) repeated[d.input_index] = true;
   std::vector<VertexId> vertex_order;
-  vertex_order.reserve(records.size() - batch.duplicates.size());
-  for (std::size_t i = 0; i < records.size(); ++i)
+  vertex_order.reserve(points.size() - batch.duplicates.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
     if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]);
-  const io::Mesh mesh = export_mesh(tin, vertex_order);
+  io::Mesh mesh = export_mesh(tin, vertex_order);
+  if (!z_of_vertex.empty())
+    for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
   io::write_mesh(output, mesh.view(), format);
   const double write_s = seconds_since(write_start);
 
@@ -128,9 +199,10 @@ int build_command(const std::vector<std::string>& raw) {
     const Statistics& s = tin.statistics();
     JsonWriter json(std::cout, JsonWriter::Layout::one_line);
     json.begin_object()
-        .field("input", input.string())
+        .field("input", args.positional().front())
+        .field("inputs", std::uint64_t(args.positional().size()))
         .field("output", output.string())
-        .field("points_read", std::uint64_t(records.size()))
+        .field("points_read", std::uint64_t(points.size()))
         .field("vertices", std::uint64_t(mesh.vertices.size()))
         .field("triangles", std::uint64_t(mesh.triangles.size()))
         .field("hull_vertices", std::uint64_t(tin.convex_hull().size()))
@@ -146,6 +218,7 @@ int build_command(const std::vector<std::string>& raw) {
         .field("dag_nodes", s.dag_nodes)
         .field("dag_depth", s.dag_depth)
         .field("read_s", read_s)
+        .field("project_s", 0.0)
         .field("triangulate_s", triangulate_s)
         .field("write_s", write_s);
     json.end_object();

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "arguments.hpp"
@@ -15,12 +16,13 @@
 #include "edit_script.hpp"
 #include "json_writer.hpp"
 #include "mesh_export.hpp"
+#include "point_input_options.hpp"
 #include "tin/triangulation.hpp"
 #include "tin_io/errors.hpp"
 #include "tin_io/mesh_format.hpp"
 #include "tin_io/mesh_writer.hpp"
 #include "tin_io/number_format.hpp"
-#include "tin_io/point_reader.hpp"
+#include "tin_io/point_input.hpp"
 
 namespace tin::cli {
 
@@ -29,7 +31,8 @@ const char* const kReplayUsage =
     "  SCRIPT             one command a line ('#' comments):\n"
     "                       add ID X Y Z | remove ID | undo [K] | redo [K]\n"
     "  -o, --output FILE  the TIN: .off, .ply or .obj (written to a temporary file, then renamed)\n"
-    "  --base POINTS      start from these points (x y [z] lines); their ids are their line numbers\n"
+    "  --base POINTS      start from these points, any format tin build reads (input options below);\n"
+    "                     their ids are the file's point numbers (PNEZD, layers), else line numbers\n"
     "  --locate METHOD    dag (default), bucket or walk\n"
     "  --seed N           seed of the random choices (default 1)\n"
     "  --stats            print statistics as one JSON object on stdout\n";
@@ -68,9 +71,13 @@ class IdRegistry {
 int replay_command(const std::vector<std::string>& raw) {
   if (!raw.empty() && (raw[0] == "--help" || raw[0] == "-h")) {
     std::fputs(kReplayUsage, stdout);
+    std::fputs("input options (--base):\n", stdout);
+    std::fputs(kPointInputUsage, stdout);
     return 0;
   }
-  const Arguments args(raw, {"output", "base", "locate", "seed"}, {"stats"});
+  std::set<std::string> valued = point_input_option_names();
+  valued.insert({"output", "base", "locate", "seed"});
+  const Arguments args(raw, valued, {"stats"});
   if (args.positional().size() != 1) throw UsageError(std::string("expected one SCRIPT file\n") + kReplayUsage);
   const std::filesystem::path script = args.positional()[0];
   const auto output_arg = args.value("output");
@@ -84,8 +91,8 @@ int replay_command(const std::vector<std::string>& raw) {
 
   const auto read_start = Clock::now();
   const std::vector<EditCommand> commands = read_edit_script(script);
-  std::vector<io::PointRecord> base;
-  if (const auto base_path = args.value("base")) base = io::read_points(*base_path);
+  io::PointTable base;
+  if (const auto base_path = args.value("base")) base = io::read_point_table(*base_path, point_read_options(args));
   const double read_s = seconds_since(read_start);
 
   const auto replay_start = Clock::now();
@@ -93,19 +100,18 @@ int replay_command(const std::vector<std::string>& raw) {
   IdRegistry ids;
   std::vector<VertexId> base_vertices;  // In file order, for the output.
   if (!base.empty()) {
-    std::vector<Point2> xy;
-    std::vector<double> z;
-    for (const auto& r : base) xy.push_back({r.x, r.y}), z.push_back(r.z);
-    const BatchResult batch = tin.insert_batch(xy, z);
+    std::vector<Point2> xy(base.size());
+    for (std::size_t i = 0; i < base.size(); ++i) xy[i] = {base.x[i], base.y[i]};
+    const BatchResult batch = tin.insert_batch(xy, base.z);
     std::vector<bool> repeated(base.size(), false);
     for (const DuplicatePoint& d : batch.duplicates) {
       repeated[d.input_index] = true;
       std::fprintf(stderr, "tin replay: %s:%zu: duplicate point ignored (the first is kept)\n",
-                   args.value("base")->c_str(), base[d.input_index].line);
+                   args.value("base")->c_str(), static_cast<std::size_t>(base.source_line[d.input_index]));
     }
     for (std::size_t i = 0; i < base.size(); ++i)
       if (!repeated[i]) {
-        ids.name(std::to_string(base[i].line), batch.vertex_of_input[i]);
+        ids.name(base.has_ids() ? base.id[i] : std::to_string(base.source_line[i]), batch.vertex_of_input[i]);
         base_vertices.push_back(batch.vertex_of_input[i]);
       }
   }

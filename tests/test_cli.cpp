@@ -212,3 +212,94 @@ TEST_F(Cli, ReplayStartsFromBasePointsNamedByLine) {
 }
 
 }  // namespace
+
+// ---- inputs: formats, merging, duplicate policies ---------------------------
+
+TEST_F(Cli, BuildMergesInputsOfSeveralFormats) {
+  const fs::path a = file("a.xyz", "0 0 1\n10 0 2\n");
+  const fs::path b = file("b.csv", "Northing,Easting,Elevation\n10,10,3\n10,0,4\n5,5,5\n");
+  const fs::path output = dir_ / "tin.off";
+  const Outcome r = run("build " + a.string() + " " + b.string() + " -o " + output.string() + " --stats");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"inputs\": 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"locate\": \"walk\""), std::string::npos) << r.out;  // the fastest exact build
+  EXPECT_NE(r.out.find("\"order\": \"spatial\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"project_s\": 0"), std::string::npos) << r.out;
+  const tin::io::Mesh mesh = tin::io::read_mesh(output);
+  ASSERT_EQ(mesh.vertices.size(), 5u);
+  EXPECT_EQ(mesh.vertices[2][0], 10.0);  // b's first point: easting 10, northing 10
+  EXPECT_EQ(mesh.vertices[3][0], 0.0);
+  EXPECT_EQ(mesh.vertices[3][1], 10.0);
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+}
+
+TEST_F(Cli, BuildReadsSurveyFilesByName) {
+  const fs::path input = file("survey.txt", "101,0,0,10,IP\n102,0,10,11,TOP BANK, N\n103,10,0,12\n104,10,10,13\n");
+  const fs::path output = dir_ / "tin.ply";
+  Outcome r = run("build " + input.string() + " --format pnezd -o " + output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(tin::io::read_mesh(output).vertices[1][0], 10.0);  // x = easting
+  r = run("build " + input.string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: " + input.string() + ":1: 'IP' is not a number\n");
+}
+
+TEST_F(Cli, BuildRefusesALineMissingItsElevation) {
+  const fs::path input = file("gap.xyz", "0 0 1\n1 0 2\n0 1\n");
+  const fs::path output = dir_ / "tin.off";
+  const Outcome r = run("build " + input.string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: " + input.string() + ":3: expected 3 columns like line 1, found 2\n");
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST_F(Cli, BuildDuplicatePolicies) {
+  const fs::path a = file("a.xyz", "0 0 1\n1 0 2\n0 1 3\n");
+  const fs::path b = file("b.xyz", "1 0 4\n1 0 9\n");
+  const fs::path output = dir_ / "tin.off";
+  Outcome r = run("build " + a.string() + " " + b.string() + " -o " + output.string() + " --duplicates keep-last");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(b.string() + ":1: duplicate of " + a.string() + ":2 replaces it (the last is kept)"),
+            std::string::npos)
+      << r.err;
+  tin::io::Mesh mesh = tin::io::read_mesh(output);
+  ASSERT_EQ(mesh.vertices.size(), 3u);
+  EXPECT_EQ(mesh.vertices[1][2], 9.0);
+  r = run("build " + a.string() + " " + b.string() + " -o " + output.string() + " --duplicates average");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(b.string() + ":2: duplicate of " + a.string() + ":2 averaged with it (mean z)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(tin::io::read_mesh(output).vertices[1][2], 5.0);  // (2 + 4 + 9) / 3
+  r = run("build " + a.string() + " " + b.string() + " -o " + output.string() + " --duplicates error");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: " + b.string() + ":1: duplicate point: same x and y as " + a.string() + ":2\n");
+}
+
+TEST_F(Cli, InputUsageErrorsExitWithTwo) {
+  const fs::path input = file("p.xyz", "0 0 0\n1 0 0\n0 1 0\n");
+  const std::string base = "build " + input.string() + " -o " + (dir_ / "t.off").string();
+  Outcome r = run(base + " --format dxf");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "tin build: --format takes xyz, csv, pnezd, penzd, las, gdal, ogr, not 'dxf'\n");
+  EXPECT_EQ(run(base + " --class 300").exit_code, 2);
+  EXPECT_EQ(run(base + " --class 2,,3").exit_code, 2);
+  EXPECT_EQ(run(base + " --duplicates merge").exit_code, 2);
+  r = run(base + " --columns x,q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "tin build: --columns: unknown column role 'q' (x, y, z, id, description, -)\n");
+  r = run("build " + file("p.dat", "0 0 0\n").string() + " -o " + (dir_ / "t.off").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(fs::exists(dir_ / "t.off"));
+}
+
+TEST_F(Cli, ReplayBaseInAnyFormatKeepsPointNumbers) {
+  const fs::path base = file("base.txt", "101 0 0 10\n102 0 10 11\n103 10 0 12\n104 10 10 13\n");
+  const fs::path script = file("edit.txt", "remove 104\nadd 105 5 5 20\n");
+  const fs::path output = dir_ / "tin.off";
+  const Outcome r = run("replay " + script.string() + " --base " + base.string() + " --format pnezd -o " +
+                        output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const tin::io::Mesh mesh = tin::io::read_mesh(output);
+  EXPECT_EQ(mesh.vertices.size(), 4u);
+}

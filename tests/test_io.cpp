@@ -29,41 +29,17 @@
 #include "tin_io/mesh_reader.hpp"
 #include "tin_io/mesh_writer.hpp"
 #include "tin_io/number_format.hpp"
-#include "tin_io/point_reader.hpp"
+#include "tin_io/delimited_reader.hpp"
+
+#include "io_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace tin::io;
+using tin::io::testing::parse_error_of;
+using tin::io::testing::TempDir;
 
 namespace {
 
-// A fresh directory under the system temp directory, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("tin_io_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
-  // Names of all entries, sorted: used to prove no temporary is left behind.
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
 
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -76,6 +52,26 @@ std::string read_text(const fs::path& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// One point of a PointTable, so that the tests read like the file.
+struct PointRecord {
+  double x, y, z;
+  std::uint64_t line;
+};
+
+std::vector<PointRecord> records_of(const PointTable& t) {
+  std::vector<PointRecord> out;
+  for (std::size_t i = 0; i < t.size(); ++i) out.push_back({t.x[i], t.y[i], t.z[i], t.source_line[i]});
+  return out;
+}
+
+std::vector<PointRecord> read_points(const fs::path& path) { return records_of(read_delimited_points(path)); }
+std::vector<PointRecord> read_points(std::istream& in, const std::string& name) {
+  return records_of(read_delimited_points(in, name));
+}
+std::vector<PointRecord> parse_points(std::string_view text, const std::string& name) {
+  return records_of(parse_delimited_points(text, name));
 }
 
 std::vector<PointRecord> points_from(const std::string& text) {
@@ -95,17 +91,6 @@ std::string point_error(const std::string& text) {
   return "<no exception>";
 }
 
-template <class F>
-std::string parse_error_of(F&& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e.what();
-  } catch (...) {
-    return "<other exception>";
-  }
-  return "<no exception>";
-}
 
 template <class F>
 std::string write_error_of(F&& f) {
@@ -156,11 +141,11 @@ TEST(ReadPoints, ThreeColumnsWithLineNumbers) {
 }
 
 TEST(ReadPoints, TwoColumnsMeanZeroElevation) {
-  const auto pts = points_from("1 2\n3 4 5\n6,7\n");
+  const auto pts = points_from("1 2\n3 4\n6,7\n");
   ASSERT_EQ(pts.size(), 3u);
   EXPECT_EQ(pts[0].z, 0.0);
   EXPECT_FALSE(std::signbit(pts[0].z));
-  EXPECT_EQ(pts[1].z, 5.0);
+  EXPECT_EQ(pts[1].z, 0.0);
   EXPECT_EQ(pts[2].x, 6.0);
   EXPECT_EQ(pts[2].y, 7.0);
   EXPECT_EQ(pts[2].z, 0.0);
@@ -168,7 +153,8 @@ TEST(ReadPoints, TwoColumnsMeanZeroElevation) {
 
 TEST(ReadPoints, BlanksAndCommasSeparate) {
   const char* lines[] = {"1 2 3",     "1,2,3",     "1, 2, 3",    "1 ,2 ,3",  "1\t2\t3",
-                         "  1  2  3  ", "\t1,\t2 ,\t3\t", "1 2,3", "1,2 3"};
+                         "  1  2  3  ", "\t1,\t2 ,\t3\t", "1 2,3", "1,2 3", "1;2;3", "1 ; 2; 3",
+                         "\"1\",\"2\",\"3\""};
   for (const char* line : lines) {
     SCOPED_TRACE(line);
     const auto pts = points_from(line);
@@ -188,7 +174,7 @@ TEST(ReadPoints, CommentsAndBlankLinesAreSkipped) {
       "   # indented comment\n"
       "4 5 6#no space before comment\n"
       "#\n"
-      "7 8");
+      "7 8 9");
   ASSERT_EQ(pts.size(), 3u);
   EXPECT_EQ(pts[0].line, 2u);
   EXPECT_EQ(pts[1].line, 6u);
@@ -198,14 +184,14 @@ TEST(ReadPoints, CommentsAndBlankLinesAreSkipped) {
 }
 
 TEST(ReadPoints, CrlfLineEndings) {
-  const auto pts = points_from("# comment\r\n1 2 3\r\n\r\n4,5,6\r\n7 8\r\n");
+  const auto pts = points_from("# comment\r\n1 2 3\r\n\r\n4,5,6\r\n7 8 9\r\n");
   ASSERT_EQ(pts.size(), 3u);
   EXPECT_EQ(pts[0].line, 2u);
   EXPECT_EQ(pts[0].z, 3.0);
   EXPECT_EQ(pts[1].line, 4u);
   EXPECT_EQ(pts[1].z, 6.0);
   EXPECT_EQ(pts[2].line, 5u);
-  EXPECT_EQ(pts[2].z, 0.0);
+  EXPECT_EQ(pts[2].z, 9.0);
 }
 
 TEST(ReadPoints, Utf8ByteOrderMarkIsIgnored) {
@@ -240,15 +226,15 @@ TEST(ReadPoints, NumbersAreParsedExactly) {
 
 TEST(ReadPoints, FromFile) {
   TempDir dir;
-  write_text(dir / "p.xyz", "10 20 30\n40 50\n");
+  write_text(dir / "p.xyz", "10 20 30\n40 50 60\n");
   const auto pts = read_points(dir / "p.xyz");
   ASSERT_EQ(pts.size(), 2u);
   EXPECT_EQ(pts[1].x, 40.0);
-  EXPECT_EQ(pts[1].z, 0.0);
+  EXPECT_EQ(pts[1].z, 60.0);
 }
 
 TEST(ReadPoints, StreamWithExceptionsEnabled) {
-  std::istringstream in("1 2 3\n4 5\n");
+  std::istringstream in("1 2 3\n4 5 6\n");
   in.exceptions(std::ios::failbit | std::ios::badbit | std::ios::eofbit);
   std::vector<PointRecord> pts;
   EXPECT_NO_THROW(pts = read_points(in, "s"));
@@ -275,10 +261,13 @@ TEST(ReadPointsErrors, NotANumber) {
   EXPECT_EQ(point_error("1 2 1e\n"), "in.xyz:1: '1e' is not a number");
   EXPECT_EQ(point_error("1 2 +-3\n"), "in.xyz:1: '+-3' is not a number");
   EXPECT_EQ(point_error("1 2 -\n"), "in.xyz:1: '-' is not a number");
-  // A header row, and a file with an unsupported separator.
-  EXPECT_EQ(point_error("x,y,z\n1,2,3\n"), "in.xyz:1: 'x' is not a number");
-  EXPECT_EQ(point_error("1;2;3\n"), "in.xyz:1: '1;2;3' is not a number");
+  // Text that is not a header (no known column name), and a file with an
+  // unsupported separator.
+  EXPECT_EQ(point_error("a,b,c\n1,2,3\n"), "in.xyz:1: 'a' is not a number");
+  EXPECT_EQ(point_error("1|2|3\n"), "in.xyz:1: '1|2|3' is not a number");
   EXPECT_EQ(point_error("1 2 3 abc\n"), "in.xyz:1: 'abc' is not a number");
+  // A second header row is data, and not a number.
+  EXPECT_EQ(point_error("x,y,z\nx,y,z\n"), "in.xyz:2: 'x' is not a number");
 }
 
 TEST(ReadPointsErrors, TokensAreShownSafely) {
@@ -288,9 +277,19 @@ TEST(ReadPointsErrors, TokensAreShownSafely) {
 }
 
 TEST(ReadPointsErrors, WrongCount) {
-  EXPECT_EQ(point_error("1 2 3\n1 2 3 4\n"), "in.xyz:2: expected 2 or 3 numbers (x y [z]), found 4");
-  EXPECT_EQ(point_error("5\n"), "in.xyz:1: expected 2 or 3 numbers (x y [z]), found 1");
-  EXPECT_EQ(point_error("1,2,3,4,5,6,7,8,9,10\n"), "in.xyz:1: expected 2 or 3 numbers (x y [z]), found 10");
+  const std::string hint = " (name the columns with --columns)";
+  EXPECT_EQ(point_error("5\n"), "in.xyz:1: expected 2 or 3 numbers (x y [z]), found 1" + hint);
+  EXPECT_EQ(point_error("1,2,3,4,5,6,7,8,9,10\n"), "in.xyz:1: expected 2 or 3 numbers (x y [z]), found 10" + hint);
+  EXPECT_EQ(point_error("1 2 3 4\n"), "in.xyz:1: expected 2 or 3 numbers (x y [z]), found 4" + hint);
+}
+
+// A line missing its z was elevation 0 before, a spike in the terrain: now
+// every line must have the columns of the first.
+TEST(ReadPointsErrors, EveryLineHasTheColumnsOfTheFirst) {
+  EXPECT_EQ(point_error("1 2 3\n1 2 3 4\n"), "in.xyz:2: expected 3 columns like line 1, found 4");
+  EXPECT_EQ(point_error("# survey\n1 2 3\n4 5 6\n7 8\n"), "in.xyz:4: expected 3 columns like line 2, found 2");
+  EXPECT_EQ(point_error("1 2\n3 4 5\n"), "in.xyz:2: expected 2 columns like line 1, found 3");
+  EXPECT_EQ(point_error("x,y,z\n1,2,3\n4,5\n"), "in.xyz:3: expected 3 columns like line 1, found 2");
 }
 
 TEST(ReadPointsErrors, NotFinite) {

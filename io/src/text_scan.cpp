@@ -115,6 +115,13 @@ std::string_view trim_blanks(std::string_view s) {
   return s.substr(b, e - b);
 }
 
+std::string ascii_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
 std::string_view strip_hash_comment(std::string_view line) {
   const std::size_t hash = line.find('#');
   return hash == std::string_view::npos ? line : line.substr(0, hash);
@@ -171,6 +178,10 @@ bool parse_uint(std::string_view token, std::uint64_t& value) {
   if (result.ec != std::errc{} || result.ptr != token.data() + token.size()) return false;
   value = v;
   return true;
+}
+
+void throw_out_of_memory(const std::string& name) {
+  throw ParseError(name, 0, "out of memory while reading points");
 }
 
 std::string quote(std::string_view token) {

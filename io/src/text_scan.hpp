@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <new>
+#include <stdexcept>
 #include <istream>
 #include <span>
 #include <string>
@@ -39,8 +41,60 @@ class LineReader {
 constexpr bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 std::string_view trim_blanks(std::string_view s);
+// ASCII letters to lower case, other bytes kept (names in headers, extensions).
+std::string ascii_lower(std::string_view s);
 // Drops everything from the first '#'.
 std::string_view strip_hash_comment(std::string_view line);
+
+// Delimited text fields, one after the other. A separator is a run of blanks
+// holding at most one ',' or ';' (so "1 2", "1,2", "1 ; 2" and "1\t2" all
+// give two fields). A ',' or ';' with no field on one of its sides is an
+// empty field, which the point readers reject: an empty CSV cell is missing
+// data, and closing the gap would shift the columns.
+class FieldCursor {
+ public:
+  enum class Step { field, end, empty_field };
+
+  explicit FieldCursor(std::string_view line) : line_(line) { skip_blanks(); }
+
+  Step next(std::string_view& field) {
+    if (pending_empty_) return Step::empty_field;
+    const std::size_t n = line_.size();
+    if (i_ == n) return Step::end;
+    const std::size_t start = i_;
+    while (i_ < n && !is_delimiter(line_[i_]) && !is_blank(line_[i_])) ++i_;
+    if (i_ == start) return Step::empty_field;  // a delimiter where a field should be
+    field = line_.substr(start, i_ - start);
+    skip_blanks();
+    if (i_ < n && is_delimiter(line_[i_])) {
+      ++i_;
+      skip_blanks();
+      if (i_ == n) pending_empty_ = true;  // a trailing delimiter
+    }
+    return Step::field;
+  }
+
+  // What follows the separator after the last field returned (a survey
+  // point's description), without trailing blanks.
+  std::string_view rest() const { return trim_blanks(line_.substr(i_)); }
+
+  static constexpr bool is_delimiter(char c) { return c == ',' || c == ';'; }
+
+ private:
+  void skip_blanks() {
+    while (i_ < line_.size() && is_blank(line_[i_])) ++i_;
+  }
+
+  std::string_view line_;
+  std::size_t i_ = 0;
+  bool pending_empty_ = false;
+};
+
+// "\"name\"" -> "name": spreadsheets quote header cells and sometimes numbers.
+constexpr std::string_view unquote(std::string_view s) {
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
+  return s;
+}
 
 // Splits on runs of blanks. Stores at most out.size() fields and returns the
 // total number of fields, so that callers can report a wrong count.
@@ -64,8 +118,24 @@ std::string number_reason(NumberStatus status, std::string_view token, std::stri
 // in 64 bits.
 bool parse_uint(std::string_view token, std::uint64_t& value);
 
+// ParseError(name, 0, "out of memory while reading points").
+[[noreturn]] void throw_out_of_memory(const std::string& name);
+
 // A token as it appears in error messages: single-quoted, control bytes shown
 // as \xNN, long tokens cut to their first 40 bytes followed by "...".
 std::string quote(std::string_view token);
+
+// Runs a reader and keeps the promise that only ParseError leaves it, also
+// when the input does not fit in memory.
+template <class F>
+auto guard_reader(const std::string& name, F&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const std::bad_alloc&) {
+    throw_out_of_memory(name);
+  } catch (const std::length_error&) {
+    throw_out_of_memory(name);
+  }
+}
 
 }  // namespace tin::io::detail

@@ -37,6 +37,15 @@ struct PointTable {
   bool empty() const { return x.empty(); }
   bool has_ids() const { return !id.empty(); }
   bool has_descriptions() const { return !description.empty(); }
+
+  // Room for n points in the coordinate columns and source_line, so that a
+  // reader appending a large file does not regrow them.
+  void reserve(std::size_t n) {
+    x.reserve(n);
+    y.reserve(n);
+    z.reserve(n);
+    source_line.reserve(n);
+  }
 };
 
 }  // namespace tin::io

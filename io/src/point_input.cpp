@@ -1,0 +1,73 @@
+#include "tin_io/point_input.hpp"
+
+#include "tin_io/errors.hpp"
+#include "tin_io/gdal_raster_reader.hpp"
+#include "tin_io/las_reader.hpp"
+#include "tin_io/ogr_point_reader.hpp"
+#include "tin_io/survey_reader.hpp"
+
+namespace tin::io {
+namespace {
+
+void refuse_option(const std::string& name, const char* option, const char* applies_to, PointFormat format) {
+  throw ParseError(name, 0,
+                   std::string(option) + " applies to " + applies_to + " input, not " +
+                       std::string(point_format_name(format)));
+}
+
+template <class T>
+void append_column(std::vector<T>& to, std::size_t to_size, std::vector<T>&& from, std::size_t from_size) {
+  if (to.empty() && from.empty()) return;
+  to.resize(to_size);
+  if (from.empty()) from.resize(from_size);
+  to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+}
+
+}  // namespace
+
+PointFormat resolve_point_format(const std::filesystem::path& path, const PointReadOptions& options) {
+  if (options.format) return *options.format;
+  if (const auto format = point_format_from_path(path)) return *format;
+  throw ParseError(path.string(), 0,
+                   "cannot tell the point format from the extension '" + path.extension().string() +
+                       "' (supported: " + std::string(supported_point_extensions()) + "); use --format");
+}
+
+PointTable read_point_table(const std::filesystem::path& path, const PointReadOptions& options) {
+  const std::string name = path.string();
+  const PointFormat format = resolve_point_format(path, options);
+  const bool text = format == PointFormat::xyz || format == PointFormat::csv;
+  if (options.columns && !text) refuse_option(name, "--columns", "xyz and csv", format);
+  if (!options.classes.empty() && format != PointFormat::las) refuse_option(name, "--class", "las", format);
+  if ((!options.elevation_field.empty() || !options.id_field.empty()) && format != PointFormat::ogr)
+    refuse_option(name, options.elevation_field.empty() ? "--id-field" : "--elevation-field", "ogr", format);
+  switch (format) {
+    case PointFormat::xyz:
+    case PointFormat::csv:
+      return read_delimited_points(path, options.columns.value_or(ColumnSpec{}));
+    case PointFormat::pnezd:
+      return read_survey_points(path, SurveyOrder::pnezd);
+    case PointFormat::penzd:
+      return read_survey_points(path, SurveyOrder::penzd);
+    case PointFormat::las:
+      return read_las(path, LasReadOptions{options.classes});
+    case PointFormat::gdal:
+      return read_gdal_raster(path);
+    case PointFormat::ogr:
+      return read_ogr_points(path, OgrReadOptions{"", options.elevation_field, options.id_field});
+  }
+  throw ParseError(name, 0, "unknown point format");
+}
+
+void append_points(PointTable& table, PointTable&& more) {
+  const std::size_t before = table.size(), added = more.size();
+  append_column(table.id, before, std::move(more.id), added);
+  append_column(table.description, before, std::move(more.description), added);
+  table.x.insert(table.x.end(), more.x.begin(), more.x.end());
+  table.y.insert(table.y.end(), more.y.begin(), more.y.end());
+  table.z.insert(table.z.end(), more.z.begin(), more.z.end());
+  table.source_line.insert(table.source_line.end(), more.source_line.begin(), more.source_line.end());
+  if (table.crs_wkt.empty()) table.crs_wkt = std::move(more.crs_wkt);
+}
+
+}  // namespace tin::io

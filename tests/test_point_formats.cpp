@@ -1,0 +1,277 @@
+// XYZ/CSV headers and --columns, PNEZD/PENZD survey files, and the format
+// dispatcher: accepted syntax and the exact error messages.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tin_io/delimited_reader.hpp"
+#include "tin_io/errors.hpp"
+#include "tin_io/point_input.hpp"
+#include "tin_io/survey_reader.hpp"
+
+#include "io_test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace tin::io;
+using tin::io::testing::parse_error_of;
+using tin::io::testing::TempDir;
+
+namespace {
+
+
+PointTable csv(const std::string& text, const std::string& columns = "") {
+  return parse_delimited_points(text, "in.csv", columns.empty() ? ColumnSpec{} : parse_column_spec(columns));
+}
+std::string csv_error(const std::string& text, const std::string& columns = "") {
+  return parse_error_of([&] { csv(text, columns); });
+}
+std::string spec_error(const std::string& columns) {
+  return parse_error_of([&] { parse_column_spec(columns); });
+}
+
+PointTable survey(const std::string& text, SurveyOrder order = SurveyOrder::pnezd) {
+  return parse_survey_points(text, "pts.txt", order);
+}
+std::string survey_error(const std::string& text, SurveyOrder order = SurveyOrder::pnezd) {
+  return parse_error_of([&] { survey(text, order); });
+}
+
+
+}  // namespace
+
+// ---- headers -----------------------------------------------------------------
+
+TEST(DelimitedHeader, NamesInAnyOrderAndCase) {
+  const PointTable t = csv("Elevation;Northing;Easting\n3;2;1\n30;20;10\n");
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.x[0], 1.0);
+  EXPECT_EQ(t.y[0], 2.0);
+  EXPECT_EQ(t.z[0], 3.0);
+  EXPECT_EQ(t.x[1], 10.0);
+  EXPECT_EQ(t.source_line[0], 2u);
+  EXPECT_FALSE(t.has_ids());
+}
+
+TEST(DelimitedHeader, KnownSpellings) {
+  const char* headers[] = {"x,y,z",          "X Y Z",           "lon,lat,elev",   "LONG,LAT,HEIGHT",
+                           "e,n,z",          "lng\tlat\talt",   "\"x\",\"y\",\"z\"", "Easting,Northing,Elevation",
+                           "longitude;latitude;altitude"};
+  for (const char* header : headers) {
+    SCOPED_TRACE(header);
+    const PointTable t = csv(std::string(header) + "\n1,2,3\n");
+    ASSERT_EQ(t.size(), 1u);
+    EXPECT_EQ(t.x[0], 1.0);
+    EXPECT_EQ(t.y[0], 2.0);
+    EXPECT_EQ(t.z[0], 3.0);
+  }
+  // lat before lon: the columns follow the names.
+  const PointTable t = csv("lat,lon,alt\n45,7,300\n");
+  EXPECT_EQ(t.x[0], 7.0);
+  EXPECT_EQ(t.y[0], 45.0);
+}
+
+TEST(DelimitedHeader, IdDescriptionAndOtherColumns) {
+  const PointTable t = csv("id,x,y,z,intensity,code\nP1,1,2,3,77,tree\nP2,4,5,6,78,\"rock\"\n");
+  ASSERT_EQ(t.size(), 2u);
+  ASSERT_TRUE(t.has_ids());
+  ASSERT_TRUE(t.has_descriptions());
+  EXPECT_EQ(t.id[0], "P1");
+  EXPECT_EQ(t.id[1], "P2");
+  EXPECT_EQ(t.description[0], "tree");
+  EXPECT_EQ(t.description[1], "rock");
+  EXPECT_EQ(t.z[1], 6.0);
+}
+
+TEST(DelimitedHeader, TwoColumnHeaderMeansZeroElevation) {
+  const PointTable t = csv("x,y\n1,2\n");
+  EXPECT_EQ(t.z[0], 0.0);
+}
+
+TEST(DelimitedHeader, Errors) {
+  EXPECT_EQ(csv_error("x,z,intensity\n1,2,3\n"),
+            "in.csv:1: the header names no y column (y, northing, n, lat, latitude): name the columns with --columns");
+  EXPECT_EQ(csv_error("x,y,intensity\n1,2,3\n"),
+            "in.csv:1: the header names no z column (z, elevation, height, alt): name the columns with --columns");
+  EXPECT_EQ(csv_error("x,y,z,elev\n1,2,3,4\n"),
+            "in.csv:1: the header names two z columns, 'z' and 'elev': choose one with --columns");
+  EXPECT_EQ(csv_error("x,y,z\n1,2\n"), "in.csv:2: expected 3 columns like line 1, found 2");
+  EXPECT_EQ(csv_error("x,y,z\n"), "in.csv: no points in input");
+  EXPECT_EQ(csv_error("x,y,z\n1,abc,3\n"), "in.csv:2: 'abc' is not a number");
+}
+
+// ---- --columns -----------------------------------------------------------------
+
+TEST(DelimitedColumns, ByPosition) {
+  const PointTable t = csv("7 200 100 5 spot height\n", "id,y,x,z,description");
+  // "spot height" is two fields: the line has 6, the spec reads 5 of them.
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t.id[0], "7");
+  EXPECT_EQ(t.x[0], 100.0);
+  EXPECT_EQ(t.y[0], 200.0);
+  EXPECT_EQ(t.z[0], 5.0);
+  EXPECT_EQ(t.description[0], "spot");
+
+  const PointTable skip = csv("1,9,2,3\n", "x,-,y,z");
+  EXPECT_EQ(skip.y[0], 2.0);
+  EXPECT_EQ(skip.z[0], 3.0);
+  // A header is skipped; its names do not matter.
+  const PointTable header = csv("a,b,c\n1,2,3\n", "z,x,y");
+  EXPECT_EQ(header.x[0], 2.0);
+  EXPECT_EQ(header.z[0], 1.0);
+  EXPECT_EQ(header.source_line[0], 2u);
+  // Without z: elevation 0.
+  EXPECT_EQ(csv("1,2,3\n", "x,y").z[0], 0.0);
+}
+
+TEST(DelimitedColumns, ByReference) {
+  const PointTable numbers = csv("1 2 3 4 5\n", "x=4,y=2,z=5");
+  EXPECT_EQ(numbers.x[0], 4.0);
+  EXPECT_EQ(numbers.y[0], 2.0);
+  EXPECT_EQ(numbers.z[0], 5.0);
+  const PointTable names = csv("\"Pt\",\"East\",\"North\",\"H\"\nA,1,2,3\n", "x=east,y=North,z=H,id=pt");
+  EXPECT_EQ(names.x[0], 1.0);
+  EXPECT_EQ(names.z[0], 3.0);
+  EXPECT_EQ(names.id[0], "A");
+}
+
+TEST(DelimitedColumns, Errors) {
+  EXPECT_EQ(csv_error("1,2,3\n", "x=1,y=2,z=H"),
+            "in.csv:1: --columns names header columns, but this line is not a header row");
+  EXPECT_EQ(csv_error("a,b,c\n1,2,3\n", "x=a,y=b,z=H"),
+            "in.csv:1: --columns names column 'H', which the header does not have");
+  EXPECT_EQ(csv_error("1,2,3\n", "x=1,y=2,z=5"), "in.csv:1: --columns names column 5, but the line has 3");
+  EXPECT_EQ(csv_error("1,2\n", "x,y,z"), "in.csv:1: --columns names column 3, but the line has 2");
+  EXPECT_EQ(csv_error("1,2,3\n4,5\n", "x,y,z"), "in.csv:2: expected 3 columns like line 1, found 2");
+  EXPECT_EQ(spec_error("x,y,q"), "--columns: unknown column role 'q' (x, y, z, id, description, -)");
+  EXPECT_EQ(spec_error("x,x,y"), "--columns: x is given twice");
+  EXPECT_EQ(spec_error("x,z"), "--columns: x and y are required");
+  EXPECT_EQ(spec_error("x=0,y=1"), "--columns: 'x=0': columns are numbered from 1");
+  EXPECT_EQ(spec_error("x=1,y"), "--columns: 'y': expected ROLE=COLUMN");
+  EXPECT_EQ(spec_error("x,,y"), "--columns: empty item in ',y'");
+}
+
+// ---- PNEZD / PENZD -----------------------------------------------------------
+
+TEST(Survey, PnezdCommaSeparatedWithDescriptions) {
+  const PointTable t = survey("1,5000.25,1000.5,101.2,TOP BANK, NORTH SIDE\n2,5001,1001,100\n3,5002,1002,99,\n");
+  ASSERT_EQ(t.size(), 3u);
+  // x is the easting, y the northing.
+  EXPECT_EQ(t.x[0], 1000.5);
+  EXPECT_EQ(t.y[0], 5000.25);
+  EXPECT_EQ(t.z[0], 101.2);
+  EXPECT_EQ(t.id[0], "1");
+  EXPECT_EQ(t.description[0], "TOP BANK, NORTH SIDE");
+  EXPECT_EQ(t.description[1], "");
+  EXPECT_EQ(t.description[2], "");
+  EXPECT_EQ(t.source_line[2], 3u);
+}
+
+TEST(Survey, BlankSeparatedHeaderCommentsAndCrlf) {
+  const PointTable t = survey("\xEF\xBB\xBFP N E Z D\r\n# from the total station\r\n\r\nCP7  200.5  100.5  12  fence #3, corner\r\n");
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t.id[0], "CP7");
+  EXPECT_EQ(t.x[0], 100.5);
+  EXPECT_EQ(t.y[0], 200.5);
+  EXPECT_EQ(t.description[0], "fence #3, corner");
+  EXPECT_EQ(t.source_line[0], 4u);
+}
+
+TEST(Survey, PenzdSwapsTheSecondAndThirdField) {
+  const PointTable t = survey("10 100.5 200.5 12 spot\n", SurveyOrder::penzd);
+  EXPECT_EQ(t.x[0], 100.5);
+  EXPECT_EQ(t.y[0], 200.5);
+  EXPECT_EQ(t.id[0], "10");
+}
+
+TEST(Survey, Errors) {
+  EXPECT_EQ(survey_error("1,2,3\n"), "pts.txt:1: expected point number, northing, easting and elevation, found 3 fields");
+  EXPECT_EQ(survey_error("1\n"), "pts.txt:1: expected point number, northing, easting and elevation, found 1 field");
+  EXPECT_EQ(survey_error("1 2 3\n", SurveyOrder::penzd),
+            "pts.txt:1: expected point number, easting, northing and elevation, found 3 fields");
+  EXPECT_EQ(survey_error("1,2,,3\n"), "pts.txt:1: empty field: a comma must stand between two numbers");
+  EXPECT_EQ(survey_error("1,2,3,4\n2,abc,3,4\n"), "pts.txt:2: northing 'abc' is not a number");
+  EXPECT_EQ(survey_error("1,2,3,4\n2,1,abc,4\n"), "pts.txt:2: easting 'abc' is not a number");
+  EXPECT_EQ(survey_error("1,2,3,nan\n"), "pts.txt:1: elevation 'nan' is not finite");
+  EXPECT_EQ(survey_error("1,2,1e999,4\n"), "pts.txt:1: easting '1e999' is out of double range");
+  EXPECT_EQ(survey_error("P,N,E,Z,D\n"), "pts.txt: no points in input");
+  EXPECT_EQ(survey_error(""), "pts.txt: no points in input");
+}
+
+// ---- the dispatcher ------------------------------------------------------------
+
+TEST(PointInput, FormatByExtensionAndByName) {
+  EXPECT_EQ(point_format_from_path("a/b.XYZ"), PointFormat::xyz);
+  EXPECT_EQ(point_format_from_path("b.txt"), PointFormat::xyz);
+  EXPECT_EQ(point_format_from_path("b.csv"), PointFormat::csv);
+  EXPECT_EQ(point_format_from_path("b.las"), PointFormat::las);
+  EXPECT_EQ(point_format_from_path("b.tif"), PointFormat::gdal);
+  EXPECT_EQ(point_format_from_path("b.tiff"), PointFormat::gdal);
+  EXPECT_EQ(point_format_from_path("b.gpkg"), PointFormat::ogr);
+  EXPECT_EQ(point_format_from_path("b.shp"), PointFormat::ogr);
+  EXPECT_EQ(point_format_from_path("b.geojson"), PointFormat::ogr);
+  EXPECT_EQ(point_format_from_path("b.json"), PointFormat::ogr);
+  EXPECT_EQ(point_format_from_path("b.dat"), std::nullopt);
+  for (const char* name : {"xyz", "csv", "pnezd", "penzd", "las", "gdal", "ogr"}) {
+    const auto format = point_format_from_name(name);
+    ASSERT_TRUE(format) << name;
+    EXPECT_EQ(point_format_name(*format), name);
+  }
+  EXPECT_EQ(point_format_from_name("XYZ"), std::nullopt);
+}
+
+TEST(PointInput, ReadsEachTextFormat) {
+  TempDir dir;
+  const fs::path pnezd = dir.write("survey.txt", "1,200,100,5,MH\n");
+  PointReadOptions options;
+  options.format = PointFormat::pnezd;
+  const PointTable t = read_point_table(pnezd, options);
+  EXPECT_EQ(t.x[0], 100.0);
+  EXPECT_EQ(t.id[0], "1");
+  // The same file as xyz by its extension has five columns and no header.
+  EXPECT_EQ(parse_error_of([&] { read_point_table(pnezd); }),
+            pnezd.string() + ":1: 'MH' is not a number");
+  const fs::path columns = dir.write("c.dat", "1;2;3\n");
+  options = {};
+  options.format = PointFormat::csv;
+  options.columns = parse_column_spec("y,x,z");
+  EXPECT_EQ(read_point_table(columns, options).x[0], 2.0);
+}
+
+TEST(PointInput, Errors) {
+  TempDir dir;
+  const fs::path dat = dir.write("p.dat", "1 2 3\n");
+  EXPECT_EQ(parse_error_of([&] { read_point_table(dat); }),
+            dat.string() + ": cannot tell the point format from the extension '.dat' (supported: .xyz, .txt, .csv, "
+                           ".las, .tif, .tiff, .gpkg, .shp, .geojson, .json); use --format");
+  const fs::path xyz = dir.write("p.xyz", "1 2 3\n");
+  PointReadOptions options;
+  options.classes = {2};
+  EXPECT_EQ(parse_error_of([&] { read_point_table(xyz, options); }), xyz.string() + ": --class applies to las input, not xyz");
+  options = {};
+  options.elevation_field = "H";
+  EXPECT_EQ(parse_error_of([&] { read_point_table(xyz, options); }),
+            xyz.string() + ": --elevation-field applies to ogr input, not xyz");
+  options = {};
+  options.format = PointFormat::las;
+  options.columns = ColumnSpec{};
+  EXPECT_EQ(parse_error_of([&] { read_point_table(xyz, options); }),
+            xyz.string() + ": --columns applies to xyz and csv input, not las");
+}
+
+TEST(PointInput, AppendKeepsColumnsAligned) {
+  PointTable a = csv("1 2 3\n");
+  PointTable b = survey("P1 20 10 5 desc\n");
+  append_points(a, std::move(b));
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(a.id.size(), 2u);
+  ASSERT_EQ(a.description.size(), 2u);
+  EXPECT_EQ(a.id[0], "");
+  EXPECT_EQ(a.id[1], "P1");
+  EXPECT_EQ(a.description[1], "desc");
+  EXPECT_EQ(a.x[1], 10.0);
+}
