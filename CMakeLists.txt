@@ -18,6 +18,7 @@ option(TIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIN_BUILD_BENCH "Build the benchmarks (needs CGAL)" ON)
 option(TIN_BUILD_TOOLS "Build the CLI and data generators" ON)
 option(TIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TIN_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; see fuzz/README.md)" OFF)
 
 if(TIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -25,6 +26,15 @@ if(TIN_SANITIZE)
 endif()
 
 add_compile_options(-Wall -Wextra)
+
+# Every library the fuzzers link is instrumented for coverage and sanitized.
+if(TIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TIN_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Link-time optimisation in Release: the predicates' filters and the frame
 # checks then inline into the hot loops across files (about 10% on a build).
@@ -46,6 +56,10 @@ endif()
 if(TIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TIN_BUILD_TOOLS AND (TIN_BUILD_TESTS OR TIN_FUZZ))
+  add_subdirectory(fuzz)
 endif()
 
 if(TIN_BUILD_BENCH AND TIN_BUILD_TOOLS)

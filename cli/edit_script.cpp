@@ -28,15 +28,22 @@ std::string trimmed(const std::string& text) {
 std::vector<EditCommand> read_edit_script(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw io::ParseError(path.string(), 0, "cannot open");
+  return parse_edit_script(in, path.string());
+}
+
+std::vector<EditCommand> parse_edit_script(std::istream& in, const std::string& name) {
   std::vector<EditCommand> commands;
   std::string raw;
   for (std::size_t line = 1; std::getline(in, raw); ++line) {
     const std::string text = trimmed(raw.substr(0, raw.find('#')));
     if (text.empty()) continue;
     auto fail = [&](const std::string& reason) {
-      throw io::ParseError(path.string(), line, reason + " in '" + text + "'");
+      throw io::ParseError(name, line, reason + " in '" + text + "'");
     };
     const std::vector<std::string> words = split_words(text);
+    // Only other white space (a vertical tab, a form feed): a blank line too.
+    // (Found by fuzz_edit_script: words[0] was read from an empty vector.)
+    if (words.empty()) continue;
     EditCommand command;
     command.line = line;
     command.text = text;
@@ -74,7 +81,7 @@ std::vector<EditCommand> read_edit_script(const std::filesystem::path& path) {
     }
     commands.push_back(std::move(command));
   }
-  if (in.bad()) throw io::ParseError(path.string(), 0, "cannot read");
+  if (in.bad()) throw io::ParseError(name, 0, "cannot read");
   return commands;
 }
 

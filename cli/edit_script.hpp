@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,8 @@ struct EditCommand {
 // Parses a whole script; malformed lines are io::ParseError naming the line
 // and quoting it. The script file is only read.
 std::vector<EditCommand> read_edit_script(const std::filesystem::path& path);
+// The same for a script in a stream; name_for_errors takes the place of the
+// path in messages (the fuzz target feeds it arbitrary bytes).
+std::vector<EditCommand> parse_edit_script(std::istream& in, const std::string& name_for_errors);
 
 }  // namespace tin::cli

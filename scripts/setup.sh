@@ -14,7 +14,7 @@ packages=(
   gnuplot-nox                                   # figures of the experiments
   libgeographiclib-dev                          # io/: projections of geographic input
   libgdal-dev gdal-bin libsqlite3-dev sqlite3   # io/: rasters, vector layers, GeoPackage
-  clang                                         # libFuzzer targets of the readers
+  clang libclang-rt-14-dev                      # libFuzzer targets of the readers (and their sanitizer runtimes)
   # plugin/: ParaView 5.11 and its own VTK 9.2. paraview-dev does not declare
   # MPI, double-conversion and the Python headers, but its CMake config needs them.
   paraview paraview-dev python3-paraview

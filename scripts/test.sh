@@ -2,7 +2,8 @@
 # Runs the whole test suite: builds (installing what is missing), runs every
 # test with CTest, then builds the core and its tests a second time with
 # AddressSanitizer and UndefinedBehaviorSanitizer and runs those too.
-# Exits non-zero when anything fails.
+# Then builds the fuzz targets with clang and runs each for a fixed time
+# (fuzz/README.md). Exits non-zero when anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,3 +17,25 @@ fi
 cmake --build build-sanitize -j2 | { grep -Ev '^\[[0-9]+/[0-9]+\] ' || true; }
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j2
+
+# Fuzzing: every reader for TIN_FUZZ_SECONDS (default 15) seconds.
+fuzz_targets="xyz pnezd las off ply obj edit_script"
+if [ ! -f build-fuzz/CMakeCache.txt ]; then
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTIN_FUZZ=ON \
+        -DTIN_BUILD_TESTS=OFF -DTIN_BUILD_BENCH=OFF >/dev/null
+fi
+cmake --build build-fuzz -j2 --target $(for t in $fuzz_targets; do printf 'fuzz_%s ' "$t"; done) \
+  | { grep -Ev '^\[[0-9]+/[0-9]+\] ' || true; }
+mkdir -p build-fuzz/crashes
+for t in $fuzz_targets; do
+  mkdir -p "build-fuzz/corpus/$t"
+  echo "fuzzing $t for ${TIN_FUZZ_SECONDS:-15} s"
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "build-fuzz/bin/fuzz_$t" -max_total_time="${TIN_FUZZ_SECONDS:-15}" -print_final_stats=0 \
+      -artifact_prefix="build-fuzz/crashes/$t-" "build-fuzz/corpus/$t" "fuzz/corpus/$t" 2>&1 \
+    | grep -E '^(INFO: Seed|#[0-9]+ *DONE|==[0-9]+==|SUMMARY|fuzz property)' || true
+  if ls "build-fuzz/crashes/$t-"* >/dev/null 2>&1; then
+    echo "fuzz_$t found a failing input: build-fuzz/crashes/ (see fuzz/README.md)" >&2
+    exit 1
+  fi
+done

@@ -1,0 +1,55 @@
+// What every fuzz target shares. A reader given arbitrary bytes must either
+// return a well-formed result or throw tin::io::ParseError; anything else (a
+// crash, another exception, a sanitizer report, a result that breaks the
+// checks below) is a bug. An exception other than ParseError escapes
+// LLVMFuzzerTestOneInput, which libFuzzer and the regression runner both
+// report as a failure.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "tin_io/errors.hpp"
+#include "tin_io/point_table.hpp"
+
+namespace tin::fuzz {
+
+inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+
+// Aborts (a finding) when a property that every result has is broken.
+inline void require(bool property, const char* what) {
+  if (!property) {
+    std::fprintf(stderr, "fuzz property broken: %s\n", what);
+    std::abort();
+  }
+}
+
+// A point table as the readers promise it: columns of one length, at least
+// one point, finite coordinates, ids and descriptions absent or complete.
+inline void check_table(const io::PointTable& t) {
+  require(!t.empty(), "a successful read has points");
+  require(t.y.size() == t.x.size() && t.z.size() == t.x.size() && t.source_line.size() == t.x.size(),
+          "coordinate columns have one length");
+  require(t.id.empty() || t.id.size() == t.x.size(), "ids absent or one per point");
+  require(t.description.empty() || t.description.size() == t.x.size(), "descriptions absent or one per point");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    require(std::isfinite(t.x[i]) && std::isfinite(t.y[i]) && std::isfinite(t.z[i]), "coordinates are finite");
+}
+
+// Runs one read; ParseError is a normal outcome.
+template <class F>
+void expect_result_or_parse_error(F&& read) {
+  try {
+    read();
+  } catch (const io::ParseError& e) {
+    require(e.what()[0] != '\0', "a ParseError has a message");
+  }
+}
+
+}  // namespace tin::fuzz
