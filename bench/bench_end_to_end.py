@@ -52,7 +52,7 @@ def write_inputs(points, directory):
     header[24], header[25] = 1, 2
     struct.pack_into("<HIIBHI", header, 94, 227, 227, 0, 1, 28, len(points))
     struct.pack_into("<6d", header, 131, 0.001, 0.001, 0.001, float(e0), float(n0), 0.0)
-    record = struct.Struct("<iiiHBB10x")  # X Y Z intensity returns classification (ground), rest zero
+    record = struct.Struct("<iiiHBB12x")  # X Y Z intensity returns classification (ground), rest zero: 28 bytes
     with open(paths["las"], "wb") as f:
         f.write(header)
         f.write(b"".join(record.pack(x, y, z, 0, 0, 2) for x, y, z in points))
@@ -86,15 +86,16 @@ def main():
     paths = write_inputs(make_points(args.points, args.seed), args.dir)
     output = os.path.join(args.dir, "out.ply")
     results = {}
-    print(f"tin build of {args.points} points, best of {args.reps} (by wall time); seconds")
-    print(f"{'format':7} {'MB':>6} {'read':>7} {'project':>8} {'triang.':>8} {'write':>7} {'wall':>7} {'wall/tri':>9}")
+    print(f"tin build of {args.points} points, best of {args.reps} (by wall time); seconds; "
+          f"load average {os.getloadavg()[0]:.1f}")
+    print(f"{'format':7} {'MB':>6} {'read':>7} {'project':>8} {'triang.':>8} {'write':>7} {'wall':>7} {'read/tri':>9} {'wall/tri':>9}")
     for fmt, path in paths.items():
         best = min((run(args.tin, path, fmt, output) for _ in range(args.reps)), key=lambda s: s["wall_s"])
         results[fmt] = best
         size = os.path.getsize(path) / 2**20
         print(f"{fmt:7} {size:6.1f} {best['read_s']:7.3f} {best.get('project_s', 0.0):8.3f} "
               f"{best['triangulate_s']:8.3f} {best['write_s']:7.3f} {best['wall_s']:7.3f} "
-              f"{best['wall_s'] / best['triangulate_s']:9.2f}")
+              f"{best['read_s'] / best['triangulate_s']:9.2f} {best['wall_s'] / best['triangulate_s']:9.2f}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)

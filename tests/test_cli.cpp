@@ -2,6 +2,8 @@
 // nothing is written on failure, and that coordinates survive bit for bit.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -302,4 +304,49 @@ TEST_F(Cli, ReplayBaseInAnyFormatKeepsPointNumbers) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const tin::io::Mesh mesh = tin::io::read_mesh(output);
   EXPECT_EQ(mesh.vertices.size(), 4u);
+}
+
+TEST_F(Cli, BuildReadsLasWithAClassFilterAndGeoJson) {
+  // A LAS 1.2 file of format 0: a 227-byte header, then 20-byte records.
+  auto put = [](std::string& s, std::size_t at, std::uint64_t v, std::size_t width) {
+    for (std::size_t k = 0; k < width; ++k) s[at + k] = static_cast<char>((v >> (8 * k)) & 0xFF);
+  };
+  const int records[5][4] = {{0, 0, 100, 2}, {1000, 0, 200, 2}, {0, 1000, 300, 2}, {500, 500, 9999, 5}, {1000, 1000, 400, 2}};
+  std::string las(227, '\0');
+  las.replace(0, 4, "LASF");
+  las[24] = 1, las[25] = 2;
+  put(las, 94, 227, 2), put(las, 96, 227, 4), put(las, 105, 20, 2), put(las, 107, 5, 4);
+  const double scale = 0.01, offset = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    put(las, 131 + 8 * a, std::bit_cast<std::uint64_t>(scale), 8);
+    put(las, 155 + 8 * a, std::bit_cast<std::uint64_t>(offset), 8);
+  }
+  for (const auto& r : records) {
+    std::string record(20, '\0');
+    for (int a = 0; a < 3; ++a) put(record, 4 * a, static_cast<std::uint32_t>(r[a]), 4);
+    record[15] = static_cast<char>(r[3]);
+    las += record;
+  }
+  const fs::path input = file("tile.las", las);
+  const fs::path output = dir_ / "ground.off";
+  Outcome r = run("build " + input.string() + " --class 2 -o " + output.string() + " --stats");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"points_read\": 4"), std::string::npos) << r.out;  // the class 5 spike is left out
+  const tin::io::Mesh mesh = tin::io::read_mesh(output);
+  ASSERT_EQ(mesh.vertices.size(), 4u);
+  EXPECT_EQ(mesh.vertices[1][0], 10.0);
+  EXPECT_EQ(mesh.vertices[3][2], 4.0);
+  r = run("build " + file("short.las", las.substr(0, las.size() - 1)).string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: " + (dir_ / "short.las").string() +
+                       ": byte 227: truncated point data: 5 records of 20 bytes do not fit in the 99 bytes from here "
+                       "to the end\n");
+
+  const fs::path geojson = file("spots.geojson", R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": {"H": 1}, "geometry": {"type": "Point", "coordinates": [0, 0]}},
+    {"type": "Feature", "properties": {"H": 2}, "geometry": {"type": "Point", "coordinates": [1, 0]}},
+    {"type": "Feature", "properties": {"H": 3}, "geometry": {"type": "Point", "coordinates": [0, 1]}}]})");
+  r = run("build " + geojson.string() + " --elevation-field H -o " + output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(tin::io::read_mesh(output).vertices[2][2], 3.0);
 }
