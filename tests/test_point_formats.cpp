@@ -275,3 +275,51 @@ TEST(PointInput, AppendKeepsColumnsAligned) {
   EXPECT_EQ(a.description[1], "desc");
   EXPECT_EQ(a.x[1], 10.0);
 }
+
+// ---- reading files in blocks -----------------------------------------------------
+
+namespace {
+
+void expect_same_table(const PointTable& a, const PointTable& b) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+  EXPECT_EQ(a.source_line, b.source_line);
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.description, b.description);
+}
+
+}  // namespace
+
+// Files are read in 1 MiB blocks: lines across block boundaries, CRLF and LF
+// mixed, a comment line longer than a block, a byte order mark and a last
+// line without terminator read as from memory.
+TEST(PointInput, FilesReadInBlocksGiveTheSameTableAsMemory) {
+  TempDir dir;
+  std::string xyz = "\xEF\xBB\xBF";
+  std::string pnezd;
+  for (int i = 0; i < 150000; ++i) {
+    const std::string n = std::to_string(i);
+    const std::string end = i % 3 ? "\r\n" : "\n";
+    xyz += n + " " + std::to_string(i % 977) + ".25 " + std::string(i % 11, ' ') + "-" + n + end;
+    pnezd += "P" + n + "," + std::to_string(i % 977) + "," + n + ",1.5,desc " + std::string(i % 13, 'x') + end;
+    if (i == 70000) {
+      xyz += "#" + std::string(3 << 20, 'c') + "\n";
+      pnezd += "#" + std::string(3 << 20, 'c') + "\n";
+    }
+  }
+  xyz += "1e3 2e3 3e3";  // no terminator
+  pnezd += "Q,1,2,3";
+  const PointTable from_file = read_delimited_points(dir.write("big.xyz", xyz));
+  EXPECT_EQ(from_file.size(), 150001u);
+  expect_same_table(from_file, parse_delimited_points(xyz, "big.xyz"));
+  expect_same_table(read_survey_points(dir.write("big.txt", pnezd), SurveyOrder::pnezd),
+                    parse_survey_points(pnezd, "big.txt", SurveyOrder::pnezd));
+  // Tiny files: shorter than a byte order mark, and one without terminator.
+  EXPECT_EQ(read_delimited_points(dir.write("t.xyz", "1 2")).x[0], 1.0);
+  EXPECT_EQ(parse_error_of([&] { read_delimited_points(dir.write("e.xyz", "\n")); }),
+            (dir / "e.xyz").string() + ": no points in input");
+  EXPECT_EQ(parse_error_of([&] { read_delimited_points(dir.write("b.xyz", "\xEF\xBB")); }),
+            (dir / "b.xyz").string() + ":1: '\xEF\xBB' is not a number");
+}

@@ -75,15 +75,13 @@ struct Layout {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& name, const ColumnSpec& spec)
-      : text_(text), name_(name), spec_(spec) {}
+  Parser(const std::string& name, const ColumnSpec& spec) : name_(name), spec_(spec) {}
 
-  PointTable run() {
-    // One point per line at most: reserving avoids regrowing large vectors.
-    const auto lines_upper = static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1;
-    table_.reserve(lines_upper);
-
-    detail::LineReader lines(text_);
+  // Lines: detail::LineReader or detail::FileLines. expected_lines: for
+  // reserving, so that large columns are not regrown.
+  template <class Lines>
+  PointTable run(Lines& lines, std::size_t expected_lines) {
+    table_.reserve(expected_lines);
     std::string_view line;
     bool have_layout = false;
     while (lines.next(line)) {
@@ -224,7 +222,6 @@ class Parser {
       table_.description.emplace_back(detail::trim_blanks(fields_.kept[static_cast<std::size_t>(c)]));
   }
 
-  std::string_view text_;
   const std::string& name_;
   const ColumnSpec& spec_;
   PointTable table_;
@@ -290,21 +287,25 @@ ColumnSpec parse_column_spec(std::string_view text) {
 }
 
 PointTable parse_delimited_points(std::string_view text, const std::string& name, const ColumnSpec& columns) {
-  return detail::guard_reader(name, [&] { return Parser(text, name, columns).run(); });
+  return detail::guard_reader(name, [&] {
+    detail::LineReader lines(text);
+    return Parser(name, columns).run(lines, detail::count_lines(text));
+  });
 }
 
 PointTable read_delimited_points(std::istream& in, const std::string& name, const ColumnSpec& columns) {
   return detail::guard_reader(name, [&] {
     const std::string text = detail::read_whole_stream(in, name);
-    return Parser(text, name, columns).run();
+    detail::LineReader lines(text);
+    return Parser(name, columns).run(lines, detail::count_lines(text));
   });
 }
 
 PointTable read_delimited_points(const std::filesystem::path& path, const ColumnSpec& columns) {
   const std::string name = path.string();
   return detail::guard_reader(name, [&] {
-    const std::string text = detail::read_whole_file(path);
-    return Parser(text, name, columns).run();
+    detail::FileLines lines(path);
+    return Parser(name, columns).run(lines, lines.estimated_lines());
   });
 }
 

@@ -11,7 +11,8 @@ namespace {
 
 using detail::NumberStatus;
 
-PointTable parse_impl(std::string_view text, const std::string& name, SurveyOrder order) {
+template <class Lines>
+PointTable parse_impl(Lines& lines, std::size_t expected_lines, const std::string& name, SurveyOrder order) {
   // Where the file's second and third fields go: slot 0 is the easting.
   const bool northing_first = order == SurveyOrder::pnezd;
   const std::array<std::string_view, 3> value_names =
@@ -21,12 +22,10 @@ PointTable parse_impl(std::string_view text, const std::string& name, SurveyOrde
                                               : "expected point number, easting, northing and elevation, found ";
 
   PointTable table;
-  const auto lines_upper = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
-  table.reserve(lines_upper);
-  table.id.reserve(lines_upper);
-  table.description.reserve(lines_upper);
+  table.reserve(expected_lines);
+  table.id.reserve(expected_lines);
+  table.description.reserve(expected_lines);
 
-  detail::LineReader lines(text);
   std::string_view line;
   bool first = true;
   while (lines.next(line)) {
@@ -74,14 +73,17 @@ PointTable parse_impl(std::string_view text, const std::string& name, SurveyOrde
 }  // namespace
 
 PointTable parse_survey_points(std::string_view text, const std::string& name, SurveyOrder order) {
-  return detail::guard_reader(name, [&] { return parse_impl(text, name, order); });
+  return detail::guard_reader(name, [&] {
+    detail::LineReader lines(text);
+    return parse_impl(lines, detail::count_lines(text), name, order);
+  });
 }
 
 PointTable read_survey_points(const std::filesystem::path& path, SurveyOrder order) {
   const std::string name = path.string();
   return detail::guard_reader(name, [&] {
-    const std::string text = detail::read_whole_file(path);
-    return parse_impl(text, name, order);
+    detail::FileLines lines(path);
+    return parse_impl(lines, lines.estimated_lines(), name, order);
   });
 }
 

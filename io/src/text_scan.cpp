@@ -4,8 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <new>
 #include <cmath>
 #include <system_error>
@@ -23,36 +25,56 @@ struct FdCloser {
   ~FdCloser() { ::close(fd); }
 };
 
-}  // namespace
-
-std::string read_whole_file(const std::filesystem::path& path) {
+// Opens a regular file (or pipe) for reading; throws "cannot open: ...".
+int open_for_reading(const std::filesystem::path& path, std::size_t& size_hint) {
   const std::string name = path.string();
   int fd;
   do {
     fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   } while (fd < 0 && errno == EINTR);
   if (fd < 0) throw ParseError(name, 0, "cannot open: " + errno_text(errno));
-  const FdCloser closer{fd};
-
   struct stat st {};
-  if (::fstat(fd, &st) != 0) throw ParseError(name, 0, "cannot open: " + errno_text(errno));
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw ParseError(name, 0, "cannot open: " + errno_text(err));
+  }
   // open() succeeds on a directory; say so rather than failing on read.
-  if (S_ISDIR(st.st_mode)) throw ParseError(name, 0, "cannot open: " + errno_text(EISDIR));
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw ParseError(name, 0, "cannot open: " + errno_text(EISDIR));
+  }
+  size_hint = S_ISREG(st.st_mode) && st.st_size > 0 ? static_cast<std::size_t>(st.st_size) : 0;
+  return fd;
+}
+
+// read() that retries on EINTR; throws "cannot read: ...".
+std::size_t read_some(int fd, char* to, std::size_t room, const std::string& name) {
+  for (;;) {
+    const ssize_t n = ::read(fd, to, room);
+    if (n >= 0) return static_cast<std::size_t>(n);
+    if (errno != EINTR) throw ParseError(name, 0, "cannot read: " + errno_text(errno));
+  }
+}
+
+}  // namespace
+
+std::string read_whole_file(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::size_t size_hint = 0;
+  const FdCloser closer{open_for_reading(path, size_hint)};
+  const int fd = closer.fd;
 
   // The size is only a hint (pipes and /proc files report 0), so read to EOF.
   // One spare byte lets the final, empty read happen without growing.
   std::string data;
-  data.resize(S_ISREG(st.st_mode) && st.st_size > 0 ? static_cast<std::size_t>(st.st_size) + 1 : 65536);
+  data.resize(size_hint > 0 ? size_hint + 1 : 65536);
   std::size_t used = 0;
   for (;;) {
     if (used == data.size()) data.resize(data.size() * 2);
-    const ssize_t n = ::read(fd, data.data() + used, data.size() - used);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw ParseError(name, 0, "cannot read: " + errno_text(errno));
-    }
+    const std::size_t n = read_some(fd, data.data() + used, data.size() - used, name);
     if (n == 0) break;
-    used += static_cast<std::size_t>(n);
+    used += n;
   }
   data.resize(used);
   return data;
@@ -86,6 +108,69 @@ std::string read_whole_stream(std::istream& in, const std::string& name) {
     // The caller asked for an exception at eof; the input was read in full.
   }
   return data;
+}
+
+std::size_t count_lines(std::string_view text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+}
+
+FileLines::FileLines(const std::filesystem::path& path) : name_(path.string()) {
+  fd_ = open_for_reading(path, size_);
+  buffer_.resize(block_size);
+}
+
+FileLines::~FileLines() { ::close(fd_); }
+
+std::size_t FileLines::estimated_lines() {
+  if (end_ == 0 && !eof_) refill();
+  const std::string_view first(buffer_.data() + begin_, end_ - begin_);
+  const auto newlines = static_cast<std::size_t>(std::count(first.begin(), first.end(), '\n'));
+  if (size_ == 0 || newlines == 0) return newlines + 1;
+  // Lines in the first block, scaled to the file, plus a little for variation.
+  return static_cast<std::size_t>(static_cast<double>(size_) / static_cast<double>(first.size()) *
+                                  static_cast<double>(newlines) * 1.05) + 16;
+}
+
+void FileLines::refill() {
+  // Keep the unfinished line, at the front; grow when it fills the buffer.
+  if (begin_ > 0) {
+    std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  if (end_ == buffer_.size()) buffer_.resize(buffer_.size() * 2);
+  const std::size_t n = read_some(fd_, buffer_.data() + end_, buffer_.size() - end_, name_);
+  if (n == 0) eof_ = true;
+  end_ += n;
+  if (at_start_ && (end_ >= 3 || eof_)) {
+    at_start_ = false;
+    if (std::string_view(buffer_.data(), end_).starts_with("\xEF\xBB\xBF")) begin_ = 3;
+  }
+}
+
+bool FileLines::next(std::string_view& line) {
+  for (;;) {
+    const char* start = buffer_.data() + begin_;
+    const std::size_t available = end_ - begin_;
+    if (!at_start_) {
+      if (const void* nl = std::memchr(start, '\n', available)) {
+        const auto length = static_cast<std::size_t>(static_cast<const char*>(nl) - start);
+        line = std::string_view(start, length);
+        begin_ += length + 1;
+        break;
+      }
+      if (eof_) {
+        if (available == 0) return false;
+        line = std::string_view(start, available);
+        begin_ = end_;
+        break;
+      }
+    }
+    refill();
+  }
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  ++line_number_;
+  return true;
 }
 
 LineReader::LineReader(std::string_view text) : rest_(text) {

@@ -37,6 +37,40 @@ class LineReader {
   bool done_ = false;
 };
 
+// An upper bound of the lines of a text: its line feeds plus one.
+std::size_t count_lines(std::string_view text);
+
+// The lines of a file, read in blocks of 1 MiB, so that a reader holds one
+// block rather than the whole file: the same lines as LineReader gives for
+// the file's content. A line stays valid until the next call to next().
+// Throws ParseError(path, 0, "cannot open: ...") / "cannot read: ...".
+class FileLines {
+ public:
+  explicit FileLines(const std::filesystem::path& path);
+  ~FileLines();
+  FileLines(const FileLines&) = delete;
+  FileLines& operator=(const FileLines&) = delete;
+
+  bool next(std::string_view& line);
+  std::size_t line_number() const { return line_number_; }
+  // About how many lines the file has, from its size and its first block:
+  // for reserving. Call before the first next().
+  std::size_t estimated_lines();
+
+ private:
+  static constexpr std::size_t block_size = std::size_t{1} << 20;
+  void refill();
+
+  std::string name_;
+  int fd_ = -1;
+  std::size_t size_ = 0;  // 0 when unknown (a pipe)
+  std::string buffer_;
+  std::size_t begin_ = 0, end_ = 0;  // the unread part of buffer_
+  bool eof_ = false;
+  bool at_start_ = true;  // a byte order mark is still possible
+  std::size_t line_number_ = 0;
+};
+
 // Spaces, tabs and stray carriage returns separate fields.
 constexpr bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
