@@ -33,7 +33,7 @@ for t in $fuzz_targets; do
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "build-fuzz/bin/fuzz_$t" -max_total_time="${TIN_FUZZ_SECONDS:-15}" -print_final_stats=0 \
       -artifact_prefix="build-fuzz/crashes/$t-" "build-fuzz/corpus/$t" "fuzz/corpus/$t" 2>&1 \
-    | grep -E '^(INFO: Seed|#[0-9]+ *DONE|==[0-9]+==|SUMMARY|fuzz property)' || true
+    | grep -E '^(#[0-9]+[[:space:]]+DONE|==[0-9]+==|SUMMARY|fuzz property)' || true
   if ls "build-fuzz/crashes/$t-"* >/dev/null 2>&1; then
     echo "fuzz_$t found a failing input: build-fuzz/crashes/ (see fuzz/README.md)" >&2
     exit 1
