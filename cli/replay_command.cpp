@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "arguments.hpp"
 #include "command_options.hpp"
@@ -32,7 +33,8 @@ const char* const kReplayUsage =
     "                       add ID X Y Z | remove ID | undo [K] | redo [K]\n"
     "  -o, --output FILE  the TIN: .off, .ply or .obj (written to a temporary file, then renamed)\n"
     "  --base POINTS      start from these points, any format tin build reads (input options below);\n"
-    "                     their ids are the file's point numbers (PNEZD, layers), else line numbers\n"
+    "                     their ids are the file's point numbers (PNEZD, layers; a number used\n"
+    "                     twice is an error), else line numbers\n"
     "  --locate METHOD    dag (default), bucket or walk\n"
     "  --seed N           seed of the random choices (default 1)\n"
     "  --stats            print statistics as one JSON object on stdout\n";
@@ -93,6 +95,18 @@ int replay_command(const std::vector<std::string>& raw) {
   const std::vector<EditCommand> commands = read_edit_script(script);
   io::PointTable base;
   if (const auto base_path = args.value("base")) base = io::read_point_table(*base_path, point_read_options(args));
+  if (base.has_ids()) {
+    // The script names base points by these ids: two points with one number
+    // would make "remove 5" ambiguous.
+    std::map<std::string_view, std::size_t> first_with_id;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      const auto [it, fresh] = first_with_id.emplace(base.id[i], i);
+      if (!fresh)
+        throw io::ParseError(*args.value("base"), base.source_line[i],
+                             "point number '" + base.id[i] + "' repeats line " +
+                                 std::to_string(base.source_line[it->second]));
+    }
+  }
   const double read_s = seconds_since(read_start);
 
   const auto replay_start = Clock::now();

@@ -304,6 +304,12 @@ TEST_F(Cli, ReplayBaseInAnyFormatKeepsPointNumbers) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const tin::io::Mesh mesh = tin::io::read_mesh(output);
   EXPECT_EQ(mesh.vertices.size(), 4u);
+
+  const fs::path twice = file("twice.txt", "101 0 0 10\n102 0 10 11\n101 10 0 12\n");
+  const Outcome again = run("replay " + script.string() + " --base " + twice.string() + " --format pnezd -o " +
+                            output.string());
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_EQ(again.err, "tin replay: " + twice.string() + ":3: point number '101' repeats line 1\n");
 }
 
 TEST_F(Cli, BuildReadsLasWithAClassFilterAndGeoJson) {
