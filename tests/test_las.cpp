@@ -237,6 +237,9 @@ TEST(Las, BadHeadersAreRefusedWithTheirByteOffsets) {
   EXPECT_EQ(las_error(with(107, 0xFFFFFFFF, 4)),
             "in.las: byte 227: truncated point data: 4294967295 records of 20 bytes do not fit in the 80 bytes from here to the end");
   EXPECT_EQ(las_error(with(107, 0, 4)), "in.las: no points in input");
+  // Finite scale and offset whose product with a record overflows (found by fuzz_las).
+  EXPECT_EQ(las_error(with(131, std::bit_cast<std::uint64_t>(1e300), 8)),
+            "in.las: byte 267: record 3: X -2147483648 * scale 1e+300 + offset 5e+05 is not finite");
 
   LasFile with_wkt;
   with_wkt.points = sample_points();

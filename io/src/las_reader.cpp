@@ -17,6 +17,7 @@ constexpr std::array<std::uint16_t, 11> minimum_record_length = {20, 28, 26, 34,
 constexpr std::uint16_t wkt_record_id = 2112;
 constexpr std::size_t vlr_header_size = 54;
 constexpr std::size_t evlr_header_size = 60;
+constexpr std::array<const char*, 3> axis_names = {"X", "Y", "Z"};
 
 // Little-endian fields at a byte offset the caller has checked.
 class Bytes {
@@ -112,15 +113,14 @@ class LasParser {
                       std::to_string(legacy_count) + " at byte 107");
       point_count_ = count64;
     }
-    constexpr std::array<const char*, 3> axes = {"X", "Y", "Z"};
     for (std::size_t a = 0; a < 3; ++a) {
       scale_[a] = bytes_.f64(131 + 8 * a);
       offset_[a] = bytes_.f64(155 + 8 * a);
       if (!std::isfinite(scale_[a]) || scale_[a] == 0.0)
-        fail(131 + 8 * a, std::string(axes[a]) + " scale factor " + format_double(scale_[a]) +
+        fail(131 + 8 * a, std::string(axis_names[a]) + " scale factor " + format_double(scale_[a]) +
                               " is not a non-zero finite number");
       if (!std::isfinite(offset_[a]))
-        fail(155 + 8 * a, std::string(axes[a]) + " offset " + format_double(offset_[a]) + " is not finite");
+        fail(155 + 8 * a, std::string(axis_names[a]) + " offset " + format_double(offset_[a]) + " is not finite");
     }
   }
 
@@ -174,9 +174,19 @@ class LasParser {
     std::size_t at = point_offset_;
     for (std::size_t k = 0; k < count; ++k, at += record_length_) {
       if (filter && !keep_class[bytes_.u8(at + class_byte) & class_mask]) continue;
-      table_.x.push_back(bytes_.i32(at) * scale_[0] + offset_[0]);
-      table_.y.push_back(bytes_.i32(at + 4) * scale_[1] + offset_[1]);
-      table_.z.push_back(bytes_.i32(at + 8) * scale_[2] + offset_[2]);
+      std::array<double, 3> xyz;
+      for (std::size_t a = 0; a < 3; ++a) {
+        const std::int32_t raw = bytes_.i32(at + 4 * a);
+        xyz[a] = raw * scale_[a] + offset_[a];
+        // A huge scale factor or offset can overflow (found by fuzz_las).
+        if (!std::isfinite(xyz[a]))
+          fail(at + 4 * a, "record " + std::to_string(k + 1) + ": " + axis_names[a] + " " + std::to_string(raw) +
+                               " * scale " + format_double(scale_[a]) + " + offset " + format_double(offset_[a]) +
+                               " is not finite");
+      }
+      table_.x.push_back(xyz[0]);
+      table_.y.push_back(xyz[1]);
+      table_.z.push_back(xyz[2]);
       table_.source_line.push_back(k + 1);
     }
   }

@@ -35,6 +35,7 @@
 //   PATH: byte 235: extended variable length record 1 of 1 runs past the end of the file (4000 bytes)
 //   PATH: byte 96: point data offset 5000 lies past the end of the file (4000 bytes)
 //   PATH: byte 327: truncated point data: 1000 records of 28 bytes do not fit in the 27990 bytes from here to the end
+//   PATH: byte 255: record 2: X 2147483647 * scale 1e+300 + offset 0 is not finite
 //   PATH: no points in input
 //   PATH: no points of class 2 in input (1000 points read)
 //   PATH: cannot open: <strerror text>      PATH: cannot read: <strerror text>
