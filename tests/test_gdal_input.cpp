@@ -129,6 +129,10 @@ TEST(GdalRaster, Errors) {
             (dir / "loose.tif").string() + ": the raster has no geotransform, so its cells have no coordinates");
   EXPECT_EQ(parse_error_of([&] { read_gdal_raster(dir / "missing.tif"); }),
             (dir / "missing.tif").string() + ": cannot open: No such file or directory");
+  const std::array<double, 6> huge = {1e308, 1e308, 0, 0, 0, -1};
+  write_tiff(dir / "huge.tif", 2, 1, {1, 2}, &huge, nullptr);
+  EXPECT_EQ(parse_error_of([&] { read_gdal_raster(dir / "huge.tif"); }),
+            (dir / "huge.tif").string() + ": cell 2 (row 0, column 1) has a non-finite coordinate");
   write_text(dir / "junk.tif", "not a tiff at all");
   const std::string junk = parse_error_of([&] { read_gdal_raster(dir / "junk.tif"); });
   EXPECT_EQ(junk.rfind((dir / "junk.tif").string() + ": cannot open as a raster: ", 0), 0u) << junk;

@@ -49,10 +49,18 @@ PointTable read_impl(const std::filesystem::path& path) {
       const auto k = static_cast<std::size_t>(c);
       if (!valid[k] || !std::isfinite(row[k])) continue;
       const double cx = c + 0.5;
-      table.x.push_back(g[0] + cx * g[1] + cy * g[2]);
-      table.y.push_back(g[3] + cx * g[4] + cy * g[5]);
-      table.z.push_back(rescale ? row[k] * (has_scale ? scale : 1.0) + (has_offset ? offset : 0.0) : row[k]);
-      table.source_line.push_back(static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(width) + k + 1);
+      const double x = g[0] + cx * g[1] + cy * g[2];
+      const double y = g[3] + cx * g[4] + cy * g[5];
+      const double z = rescale ? row[k] * (has_scale ? scale : 1.0) + (has_offset ? offset : 0.0) : row[k];
+      const std::uint64_t cell = static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(width) + k + 1;
+      // An extreme geotransform, scale or offset can overflow.
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+        throw ParseError(name, 0, "cell " + std::to_string(cell) + " (row " + std::to_string(r) + ", column " +
+                                      std::to_string(c) + ") has a non-finite coordinate");
+      table.x.push_back(x);
+      table.y.push_back(y);
+      table.z.push_back(z);
+      table.source_line.push_back(cell);
     }
   }
   if (table.empty())

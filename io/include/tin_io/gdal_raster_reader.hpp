@@ -18,6 +18,7 @@
 //   PATH: the raster has no bands
 //   PATH: the raster has no geotransform, so its cells have no coordinates
 //   PATH: cannot read row 5: <GDAL's message>
+//   PATH: cell 7 (row 1, column 2) has a non-finite coordinate   (an extreme geotransform, scale or offset)
 //   PATH: no valid cells: all 12 cells are nodata
 //   PATH: out of memory while reading points
 #pragma once
