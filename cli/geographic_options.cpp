@@ -78,17 +78,6 @@ GeographicOptions parse_geographic_options(const Arguments& args) {
   return options;
 }
 
-io::PointTable point_table_from_records(const std::vector<io::PointRecord>& records) {
-  io::PointTable table;
-  table.x.reserve(records.size()), table.y.reserve(records.size()), table.z.reserve(records.size());
-  table.source_line.reserve(records.size());
-  for (const io::PointRecord& r : records) {
-    table.x.push_back(r.x), table.y.push_back(r.y), table.z.push_back(r.z);
-    table.source_line.push_back(r.line);
-  }
-  return table;
-}
-
 std::optional<io::FittedFrame> fit_frame(const GeographicOptions& options, const io::PointTable& points,
                                          const std::string& input) {
   if (!options.active) return std::nullopt;
