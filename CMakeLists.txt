@@ -41,6 +41,7 @@ if(TIN_BUILD_TOOLS)
   add_subdirectory(io)
   add_subdirectory(data_gen)
   add_subdirectory(cli)
+  add_subdirectory(experiments)
 endif()
 
 if(TIN_BUILD_TESTS)

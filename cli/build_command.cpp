@@ -22,7 +22,11 @@ namespace tin::cli {
 const char* const kBuildUsage =
     "usage: tin build INPUT -o OUTPUT [options]\n"
     "  INPUT              text, one point per line: x y [z], blanks or commas, '#' comments\n"
-    "  -o, --output FILE  the TIN: .off, .ply or .obj (written to a temporary file, then renamed)\n"
+    "  -o, --output FILE  the TIN: .off, .ply (binary), .obj, .xml (LandXML) or .gpkg\n"
+    "                     (written to a temporary file, then renamed)\n"
+    "  --output-format NAME  off, ply, ply-ascii, obj, landxml or gpkg, whatever the extension\n"
+    "  --ascii, --ply-ascii  write PLY as ASCII (default: binary little-endian)\n"
+    "  --quiet            no messages on standard error\n"
     "  --locate METHOD    dag (history DAG, default), bucket (conflict lists) or walk\n"
     "  --order ORDER      random, given (file order) or spatial (BRIO along a Hilbert curve);\n"
     "                     default: random for dag and bucket, spatial for walk\n"
@@ -60,7 +64,9 @@ int build_command(const std::vector<std::string>& raw) {
     std::fputs(kBuildUsage, stdout);
     return 0;
   }
-  const Arguments args(raw, {"output", "locate", "order", "seed", "duplicates"}, {"stats"});
+  const Arguments args(raw, {"output", "locate", "order", "seed", "duplicates", "output-format"},
+                       {"stats", "ascii", "ply-ascii", "quiet"});
+  const bool quiet = args.flag("quiet");
   if (args.positional().size() != 1) throw UsageError(std::string("expected one INPUT file\n") + kBuildUsage);
   const std::filesystem::path input = args.positional()[0];
   const auto output_arg = args.value("output");
@@ -76,7 +82,8 @@ int build_command(const std::vector<std::string>& raw) {
   const std::string duplicate_policy = args.value_or("duplicates", "keep-first");
   if (duplicate_policy != "keep-first" && duplicate_policy != "error")
     throw UsageError("--duplicates takes keep-first or error, not '" + duplicate_policy + "'");
-  const io::MeshFormat format = output_format(output);  // Fail before any work.
+  // Fail before any work.
+  const io::MeshFormat format = output_mesh_format(output, args.value("output-format"), ascii_requested(args));
 
   const auto read_start = Clock::now();
   const std::vector<io::PointRecord> records = io::read_points(input);
@@ -102,11 +109,11 @@ int build_command(const std::vector<std::string>& raw) {
     if (duplicate_policy == "error")
       throw io::ParseError(input.string(), line,
                            "duplicate point: same x and y as line " + std::to_string(kept_line));
-    if (k < 10)
+    if (k < 10 && !quiet)
       std::fprintf(stderr, "tin build: %s:%zu: duplicate of line %zu ignored (the first is kept)\n",
                    input.string().c_str(), line, kept_line);
   }
-  if (batch.duplicates.size() > 10)
+  if (batch.duplicates.size() > 10 && !quiet)
     std::fprintf(stderr, "tin build: %zu duplicate points ignored in all\n", batch.duplicates.size());
 
   const auto write_start = Clock::now();
@@ -115,15 +122,20 @@ int build_command(const std::vector<std::string>& raw) {
   std::vector<bool> repeated(records.size(), false);
   for (const DuplicatePoint& d : batch.duplicates) repeated[d.input_index] = true;
   std::vector<VertexId> vertex_order;
+  std::vector<std::size_t> input_of_vertex;
   vertex_order.reserve(records.size() - batch.duplicates.size());
+  input_of_vertex.reserve(vertex_order.capacity());
   for (std::size_t i = 0; i < records.size(); ++i)
-    if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]);
-  const io::Mesh mesh = export_mesh(tin, vertex_order);
+    if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]), input_of_vertex.push_back(i);
+  io::Mesh mesh = export_mesh(tin, vertex_order);
+  // Point ids, descriptions and CRS of the input (none from x y z text).
+  attach_point_attributes(mesh, input_of_vertex, {}, {}, {});
   io::write_mesh(output, mesh.view(), format);
   const double write_s = seconds_since(write_start);
 
-  std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
-               mesh.vertices.size(), mesh.triangles.size());
+  if (!quiet)
+    std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
+                 mesh.vertices.size(), mesh.triangles.size());
   if (args.flag("stats")) {
     const Statistics& s = tin.statistics();
     JsonWriter json(std::cout, JsonWriter::Layout::one_line);

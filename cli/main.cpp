@@ -12,10 +12,17 @@ namespace {
 constexpr const char* kUsage =
     "usage: tin COMMAND [ARGS]\n"
     "commands:\n"
-    "  build        triangulate a point file into a TIN mesh (.off, .ply, .obj)\n"
+    "  build        triangulate a point file into a TIN (.off, .ply, .obj, .xml, .gpkg)\n"
     "  replay       apply an edit script (add, remove, undo, redo) and write the TIN\n"
+    "  convert      a TIN from one format to another\n"
+    "  info         points, triangles, extent, areas, minimum angle and hull length of a TIN\n"
+    "  verify       check a TIN against CGAL's Delaunay triangulation of its points\n"
+    "  rasterize    the TIN interpolated on a grid (.asc, .tif)\n"
     "  experiments  rerun the paper's Section 5 experiments and more (report, JSON, figures)\n"
-    "run 'tin COMMAND --help' for the options of a command\n";
+    "run 'tin COMMAND --help' for the options of a command\n"
+    "messages and progress go to standard error, data to standard output only when asked\n"
+    "exit status: 0 done, 1 bad input or failed output (the message names file and line),\n"
+    "             2 bad command line, 3 'tin verify': the TIN is not the Delaunay triangulation\n";
 
 }  // namespace
 
@@ -31,6 +38,10 @@ int main(int argc, char** argv) {
     if (command == "build") return tin::cli::build_command(args);
     if (command == "replay") return tin::cli::replay_command(args);
     if (command == "experiments") return tin::cli::experiments_command(args);
+    if (command == "convert") return tin::cli::convert_command(args);
+    if (command == "info") return tin::cli::info_command(args);
+    if (command == "verify") return tin::cli::verify_command(args);
+    if (command == "rasterize") return tin::cli::rasterize_command(args);
     std::fprintf(stderr, "tin: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const tin::cli::UsageError& e) {

@@ -19,4 +19,18 @@ io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_
   return mesh;
 }
 
+void attach_point_attributes(io::Mesh& mesh, std::span<const std::size_t> input_of_vertex,
+                             std::span<const std::string> ids, std::span<const std::string> descriptions,
+                             std::string crs_wkt) {
+  const auto pick = [&](std::span<const std::string> column, std::vector<std::string>& out) {
+    out.clear();
+    if (column.empty()) return;
+    out.reserve(input_of_vertex.size());
+    for (const std::size_t i : input_of_vertex) out.push_back(column[i]);
+  };
+  pick(ids, mesh.vertex_ids);
+  pick(descriptions, mesh.vertex_descriptions);
+  mesh.crs_wkt = std::move(crs_wkt);
+}
+
 }  // namespace tin::cli

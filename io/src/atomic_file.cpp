@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <exception>
 #include <streambuf>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "tin_io/errors.hpp"
 
@@ -169,13 +171,64 @@ void write_impl(const std::filesystem::path& path, const std::function<void(std:
   sync_directory(path);
 }
 
-}  // namespace
+// Owns the private directory of write_file_atomically_by_name until its
+// files have been moved out.
+struct TempDirectory {
+  std::filesystem::path path;
+  ~TempDirectory() {
+    std::error_code ignored;
+    if (!path.empty()) std::filesystem::remove_all(path, ignored);
+  }
+};
 
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& fill) {
-  // The temporary is gone by the time a handler runs (TempFile unwinds first).
+void sync_file(const std::filesystem::path& target, const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(target, "cannot open written file '" + file.string() + "': " + errno_text(errno));
+  const bool synced = ::fsync(fd) == 0;
+  const int err = errno;
+  ::close(fd);
+  if (!synced) fail(target, "cannot sync: " + errno_text(err));
+}
+
+void write_by_name_impl(const std::filesystem::path& path,
+                        const std::function<void(const std::filesystem::path&)>& produce) {
+  if (path.empty() || !path.has_filename()) fail(path, "not a file name");
+  const std::filesystem::path dir = path.parent_path();
+  std::string hidden(1, '.');  // Appended, as above, for GCC 12's -Wrestrict.
+  hidden += path.filename().string();
+  std::string pattern = (dir / hidden).string();
+  pattern += ".tmp.";
+  pattern += std::to_string(::getpid());
+  pattern += ".XXXXXX";
+  std::string buffer = pattern;
+  if (::mkdtemp(buffer.data()) == nullptr)
+    fail(path, "cannot create temporary directory '" + pattern + "': " + errno_text(errno));
+  TempDirectory tmp{buffer};
+
+  const std::filesystem::path main_file = tmp.path / path.filename();
+  produce(main_file);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(main_file, ec)) fail(path, "the writer created no file");
+
+  std::vector<std::filesystem::path> side_files;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp.path, ec))
+    if (entry.path() != main_file) side_files.push_back(entry.path());
+  if (ec) fail(path, "cannot list temporary directory: " + ec.message());
+  for (const auto& file : side_files) sync_file(path, file);
+  sync_file(path, main_file);
+  for (const auto& file : side_files) {
+    std::filesystem::rename(file, (dir.empty() ? std::filesystem::path(".") : dir) / file.filename(), ec);
+    if (ec) fail(path, "cannot rename temporary file '" + file.string() + "': " + ec.message());
+  }
+  std::filesystem::rename(main_file, path, ec);
+  if (ec) fail(path, "cannot rename temporary file onto target: " + ec.message());
+  sync_directory(path);
+}
+
+template <class F>
+void translating_foreign_errors(const std::filesystem::path& path, F&& f) {
   try {
-    write_impl(path, fill);
+    f();
   } catch (const WriteError&) {
     throw;
   } catch (const ParseError&) {
@@ -185,6 +238,19 @@ void write_file_atomically(const std::filesystem::path& path,
   } catch (...) {
     std::throw_with_nested(WriteError(path.string() + ": unknown exception while writing"));
   }
+}
+
+}  // namespace
+
+void write_file_atomically_by_name(const std::filesystem::path& path,
+                                   const std::function<void(const std::filesystem::path&)>& produce) {
+  translating_foreign_errors(path, [&] { write_by_name_impl(path, produce); });
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& fill) {
+  // The temporary is gone by the time a handler runs (TempFile unwinds first).
+  translating_foreign_errors(path, [&] { write_impl(path, fill); });
 }
 
 }  // namespace tin::io

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstring>
+#include <functional>
 #include <cstdint>
 #include <limits>
 #include <new>
@@ -9,8 +12,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "mesh_formats.hpp"
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
+#include "tin_io/number_format.hpp"
 
 namespace tin::io {
 namespace {
@@ -64,6 +69,8 @@ class Records {
   std::string_view text_;
 };
 
+struct PlyElement;
+
 class Parser {
  public:
   Parser(std::string_view text, const std::string& name) : text_(text), name_(name) {}
@@ -71,6 +78,10 @@ class Parser {
   Mesh off();
   Mesh ply();
   Mesh obj();
+
+ private:
+  Mesh ply_binary(const std::vector<PlyElement>& elements, const PlyElement* vertex, const PlyElement* face,
+                  std::array<std::size_t, 3> xyz_slot, std::size_t index_slot, bool big_endian);
 
  private:
   [[noreturn]] void fail(std::size_t line, std::string reason) const {
@@ -156,6 +167,59 @@ bool is_ply_type(std::string_view t) {
 struct PlyProperty {
   std::string_view name;
   bool is_list = false;
+  std::string_view type;        // of the value, or of a list's items
+  std::string_view count_type;  // of a list's length
+};
+
+enum class PlyEncoding { ascii, binary_little_endian, binary_big_endian };
+
+// Size in bytes of a PLY scalar type (checked by is_ply_type before).
+std::size_t ply_type_size(std::string_view t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "double" || t == "float64") return 8;
+  return 4;
+}
+
+// Reads the binary records after the header. `offset` is where they start.
+class PlyBinaryBody {
+ public:
+  PlyBinaryBody(std::string_view data, std::size_t offset, bool big_endian, const std::string& name)
+      : data_(data), offset_(offset), big_endian_(big_endian), name_(name) {}
+
+  bool at_end() const { return offset_ >= data_.size(); }
+  std::size_t offset() const { return offset_; }
+  // The value of a scalar of type `t` as a double (any PLY type converts
+  // exactly: the widest integers are 32 bits).
+  double value(std::string_view t, const std::function<void()>& truncated) {
+    const std::size_t n = ply_type_size(t);
+    if (data_.size() - offset_ < n) truncated();
+    std::array<unsigned char, 8> b{};
+    std::memcpy(b.data(), data_.data() + offset_, n);
+    if (big_endian_) std::reverse(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n));
+    offset_ += n;
+    const auto as = [&](auto v) {
+      std::memcpy(&v, b.data(), sizeof v);
+      return static_cast<double>(v);
+    };
+    if (t == "char" || t == "int8") return as(std::int8_t{});
+    if (t == "uchar" || t == "uint8") return as(std::uint8_t{});
+    if (t == "short" || t == "int16") return as(std::int16_t{});
+    if (t == "ushort" || t == "uint16") return as(std::uint16_t{});
+    if (t == "int" || t == "int32") return as(std::int32_t{});
+    if (t == "uint" || t == "uint32") return as(std::uint32_t{});
+    if (t == "float" || t == "float32") return as(float{});
+    return as(double{});
+  }
+  [[noreturn]] void fail(std::size_t at, const std::string& reason) const {
+    throw ParseError(name_, 0, "byte " + std::to_string(at) + ": " + reason);
+  }
+
+ private:
+  std::string_view data_;
+  std::size_t offset_;
+  bool big_endian_;
+  const std::string& name_;
 };
 
 struct PlyElement {
@@ -171,6 +235,7 @@ Mesh Parser::ply() {
   std::vector<PlyElement> elements;
   bool have_format = false;
   bool ended = false;
+  PlyEncoding encoding = PlyEncoding::ascii;
   while (r.next()) {
     const std::string_view key = r[0];
     if (key == "end_header") {
@@ -179,9 +244,14 @@ Mesh Parser::ply() {
     }
     if (key == "comment" || key == "obj_info") continue;
     if (key == "format") {
-      if (r.size() != 3 || r[1] != "ascii" || r[2] != "1.0")
+      const bool known = r.size() == 3 && r[2] == "1.0" &&
+                         (r[1] == "ascii" || r[1] == "binary_little_endian" || r[1] == "binary_big_endian");
+      if (!known)
         fail(r.line(), "unsupported PLY format " + quote(detail::trim_blanks(r.text().substr(6))) +
-                           " (only 'ascii 1.0')");
+                           " (only 'ascii 1.0', 'binary_little_endian 1.0', 'binary_big_endian 1.0')");
+      encoding = r[1] == "ascii"                  ? PlyEncoding::ascii
+                 : r[1] == "binary_little_endian" ? PlyEncoding::binary_little_endian
+                                                  : PlyEncoding::binary_big_endian;
       have_format = true;
     } else if (key == "element") {
       std::uint64_t count = 0;
@@ -194,10 +264,10 @@ Mesh Parser::ply() {
       if (r.size() == 5 && r[1] == "list") {
         if (!is_ply_type(r[2])) fail(r.line(), "unknown PLY property type " + quote(r[2]));
         if (!is_ply_type(r[3])) fail(r.line(), "unknown PLY property type " + quote(r[3]));
-        p = {r[4], true};
+        p = {r[4], true, r[3], r[2]};
       } else if (r.size() == 3) {
         if (!is_ply_type(r[1])) fail(r.line(), "unknown PLY property type " + quote(r[1]));
-        p = {r[2], false};
+        p = {r[2], false, r[1], {}};
       } else {
         fail(r.line(), "malformed PLY header line " + quote(r.text()));
       }
@@ -236,6 +306,9 @@ Mesh Parser::ply() {
   }
   const std::uint64_t nv = vertex->count;
   if (nv > max_index + 1) fail(0, "too many vertices (" + std::to_string(nv) + ")");
+
+  if (encoding != PlyEncoding::ascii)
+    return ply_binary(elements, vertex, face, xyz_slot, index_slot, encoding == PlyEncoding::binary_big_endian);
 
   Mesh mesh;
   mesh.vertices.reserve(plausible(nv));
@@ -295,6 +368,78 @@ Mesh Parser::ply() {
   return mesh;
 }
 
+// The records start after the line "end_header" (the header is text, so the
+// first such line ends it).
+std::size_t ply_body_offset(std::string_view text) {
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t nl = text.find('\n', at);
+    if (nl == std::string_view::npos) return text.size();
+    std::string_view line = text.substr(at, nl - at);
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    if (detail::trim_blanks(line) == "end_header") return nl + 1;
+    at = nl + 1;
+  }
+}
+
+Mesh Parser::ply_binary(const std::vector<PlyElement>& elements, const PlyElement* vertex, const PlyElement* face,
+                        std::array<std::size_t, 3> xyz_slot, std::size_t index_slot, bool big_endian) {
+  PlyBinaryBody body(text_, ply_body_offset(text_), big_endian, name_);
+  const std::uint64_t nv = vertex->count;
+  Mesh mesh;
+  // At least one byte per record remains to be read for each one announced.
+  const std::size_t remaining = text_.size() - body.offset();
+  mesh.vertices.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(nv, remaining)));
+  if (face) mesh.triangles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(face->count, remaining)));
+  for (const auto& e : elements) {
+    const bool is_vertex = &e == vertex;
+    const bool is_face = &e == face;
+    for (std::uint64_t rec = 0; rec < e.count; ++rec) {
+      const std::size_t record_start = body.offset();
+      const auto truncated = [&] {
+        throw ParseError(name_, 0, "unexpected end of file at byte " + std::to_string(text_.size()) + ": expected " +
+                                       std::to_string(e.count) + " " + quote(e.name) + " records, found " +
+                                       std::to_string(rec));
+      };
+      std::array<double, 3> xyz{};
+      std::array<std::uint32_t, 3> tri{};
+      for (std::size_t p = 0; p < e.properties.size(); ++p) {
+        const PlyProperty& property = e.properties[p];
+        if (!property.is_list) {
+          const double v = body.value(property.type, truncated);
+          if (is_vertex)
+            for (std::size_t axis = 0; axis < 3; ++axis)
+              if (xyz_slot[axis] == p) {
+                if (!std::isfinite(v))
+                  body.fail(record_start, "vertex " + std::to_string(rec) + " has a non-finite " +
+                                              std::string(axis_names[axis]));
+                xyz[axis] = v;
+              }
+          continue;
+        }
+        const double n = body.value(property.count_type, truncated);
+        if (!(n >= 0) || n != std::floor(n)) body.fail(record_start, "invalid list length " + std::to_string(n));
+        if (is_face && p == index_slot && n != 3)
+          body.fail(record_start, "face with " + std::to_string(static_cast<std::uint64_t>(n)) +
+                                      " vertices; only triangles are supported");
+        for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
+          const double v = body.value(property.type, truncated);
+          if (is_face && p == index_slot) {
+            if (!(v >= 0 && v < static_cast<double>(nv)) || v != std::floor(v))
+              body.fail(record_start, "vertex index " + format_double(v) + " is out of range (" +
+                                          std::to_string(nv) + " vertices)");
+            tri[k] = static_cast<std::uint32_t>(v);
+          }
+        }
+      }
+      if (is_vertex) mesh.vertices.push_back(xyz);
+      if (is_face) mesh.triangles.push_back(tri);
+    }
+  }
+  if (!body.at_end()) body.fail(body.offset(), "unexpected content after the last element");
+  return mesh;
+}
+
 // ---- OBJ -------------------------------------------------------------------
 
 Mesh Parser::obj() {
@@ -343,8 +488,11 @@ Mesh guarded_parse(std::string_view text, MeshFormat format, const std::string& 
   try {
     switch (format) {
       case MeshFormat::off: return parser.off();
-      case MeshFormat::ply: return parser.ply();
+      case MeshFormat::ply:
+      case MeshFormat::ply_ascii: return parser.ply();
       case MeshFormat::obj: return parser.obj();
+      case MeshFormat::landxml: return detail::parse_landxml(text, name);
+      case MeshFormat::gpkg: break;  // GDAL reads by name: see read_mesh.
     }
   } catch (const std::bad_alloc&) {
     throw ParseError(name, 0, "out of memory while reading mesh");
@@ -362,6 +510,7 @@ Mesh parse_mesh(std::string_view text, MeshFormat format, const std::string& nam
 
 Mesh read_mesh(const std::filesystem::path& path, MeshFormat format) {
   const std::string name = path.string();
+  if (format == MeshFormat::gpkg) return detail::read_geopackage(path);
   std::string text;
   try {
     text = detail::read_whole_file(path);

@@ -173,21 +173,64 @@ bool parse_uint(std::string_view token, std::uint64_t& value) {
   return true;
 }
 
+namespace {
+
+// Length of the well-formed UTF-8 sequence at the start of s (RFC 3629: no
+// overlong forms, no surrogates, nothing above U+10FFFF), or 0.
+std::size_t utf8_sequence_length(std::string_view s) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  const unsigned char c = byte(0);
+  std::size_t n = 0;
+  unsigned char low = 0x80, high = 0xBF;  // bounds of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3, low = c == 0xE0 ? 0xA0 : 0x80, high = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4, low = c == 0xF0 ? 0x90 : 0x80, high = c == 0xF4 ? 0x8F : 0xBF;
+  else return 0;
+  if (s.size() < n || byte(1) < low || byte(1) > high) return 0;
+  for (std::size_t i = 2; i < n; ++i)
+    if (byte(i) < 0x80 || byte(i) > 0xBF) return 0;
+  // U+0080..U+009F are control characters too.
+  if (n == 2 && c == 0xC2 && byte(1) <= 0x9F) return 0;
+  return n;
+}
+
+}  // namespace
+
+std::string printable(std::string_view text) {
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    const std::size_t n = c >= 0x80 ? utf8_sequence_length(text.substr(i)) : 0;
+    if (n > 0) {  // Well-formed UTF-8 stays readable.
+      out.append(text.substr(i, n));
+      i += n;
+      continue;
+    }
+    out += "\\x";
+    out += hex[c >> 4];
+    out += hex[c & 15];
+    ++i;
+  }
+  return out;
+}
+
 std::string quote(std::string_view token) {
   constexpr std::size_t max_shown = 40;
+  std::size_t shown = token.size() > max_shown ? max_shown : token.size();
+  // Not in the middle of a UTF-8 sequence: back up over continuation bytes.
+  for (int backed = 0; shown < token.size() && backed < 3 && shown > 0 &&
+                      (static_cast<unsigned char>(token[shown]) & 0xC0) == 0x80;
+       ++backed)
+    --shown;
   std::string out = "'";
-  const std::size_t shown = token.size() > max_shown ? max_shown : token.size();
-  for (std::size_t i = 0; i < shown; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    if (c < 0x20 || c == 0x7f) {
-      static constexpr char hex[] = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else {
-      out += static_cast<char>(c);  // bytes >= 0x80 kept: UTF-8 stays readable
-    }
-  }
+  out += printable(token.substr(0, shown));
   if (shown < token.size()) out += "...";
   out += '\'';
   return out;

@@ -64,8 +64,15 @@ std::string number_reason(NumberStatus status, std::string_view token, std::stri
 // in 64 bits.
 bool parse_uint(std::string_view token, std::uint64_t& value);
 
-// A token as it appears in error messages: single-quoted, control bytes shown
-// as \xNN, long tokens cut to their first 40 bytes followed by "...".
+// Text as it may appear in a message on a terminal: control bytes (C0, DEL,
+// C1) and bytes that are not well-formed UTF-8 shown as \xNN, valid UTF-8
+// (accents, non-Latin names) kept as it is. Every reader quotes input text
+// through this, so no reader can send raw bytes of a binary file to a terminal.
+std::string printable(std::string_view text);
+
+// A token as it appears in error messages: single-quoted, printable() (so
+// control and invalid bytes are shown as \xNN), long tokens cut to their
+// first 40 bytes (not inside a UTF-8 character) followed by "...".
 std::string quote(std::string_view token);
 
 }  // namespace tin::io::detail

@@ -29,4 +29,17 @@ namespace tin::io {
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& fill);
 
+// The same promise for libraries that write a file by name (GDAL): produce
+// is called with a path of the same file name inside a new private directory
+// ".NAME.tmp.<pid>.XXXXXX" next to `path`, creates the file there (and any
+// side files it likes, e.g. an ESRI grid's ".prj"), and returns; then every
+// file it made is fsynced and renamed into the target's directory (side files
+// first, the file itself last) and the private directory removed. On any
+// failure the private directory and everything in it is removed and
+// WriteError("PATH: REASON") thrown, as above, e.g.
+//   PATH: cannot create temporary directory 'DIR/.NAME.tmp.12.XXXXXX': Permission denied
+//   PATH: the writer created no file
+void write_file_atomically_by_name(const std::filesystem::path& path,
+                                   const std::function<void(const std::filesystem::path& temporary)>& produce);
+
 }  // namespace tin::io

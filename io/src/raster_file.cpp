@@ -1,0 +1,164 @@
+#include "tin_io/raster.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <memory>
+#include <string>
+#include <system_error>
+
+#include <cpl_string.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include "gdal_session.hpp"
+#include "tin_io/atomic_file.hpp"
+#include "tin_io/errors.hpp"
+
+namespace tin::io {
+namespace {
+
+using detail::GdalQuiet;
+
+struct DatasetCloser {
+  void operator()(GDALDataset* d) const { GDALClose(d); }
+};
+using DatasetHandle = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& reason) {
+  throw WriteError(path.string() + ": " + reason);
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return ext;
+}
+
+// The grid in a GDAL dataset of the given driver at `path`.
+void fill_dataset(GDALDataset& dataset, const Raster& raster, const std::filesystem::path& target) {
+  double transform[6] = {raster.west, raster.cell_size, 0.0, raster.north, 0.0, -raster.cell_size};
+  if (dataset.SetGeoTransform(transform) != CE_None)
+    fail(target, "cannot set the geotransform: " + GdalQuiet::last_error("GDAL error"));
+  if (!raster.crs_wkt.empty()) {
+    OGRSpatialReference srs;
+    if (srs.SetFromUserInput(raster.crs_wkt.c_str()) != OGRERR_NONE)
+      fail(target, "the coordinate reference system is not understood by GDAL");
+    dataset.SetSpatialRef(&srs);
+  }
+  GDALRasterBand* band = dataset.GetRasterBand(1);
+  band->SetNoDataValue(raster.nodata);
+  if (band->RasterIO(GF_Write, 0, 0, static_cast<int>(raster.columns), static_cast<int>(raster.rows),
+                     const_cast<double*>(raster.values.data()), static_cast<int>(raster.columns),
+                     static_cast<int>(raster.rows), GDT_Float64, 0, 0, nullptr) != CE_None)
+    fail(target, "cannot write the cells: " + GdalQuiet::last_error("GDAL error"));
+}
+
+void write_with_gdal(const std::filesystem::path& temporary, const std::filesystem::path& target, const Raster& raster,
+                     RasterFormat format) {
+  const GdalQuiet quiet;
+  GDALDriverManager* drivers = GetGDALDriverManager();
+  const int columns = static_cast<int>(raster.columns), rows = static_cast<int>(raster.rows);
+  if (format == RasterFormat::geotiff) {
+    GDALDriver* driver = drivers->GetDriverByName("GTiff");
+    if (!driver) fail(target, "GDAL has no GTiff driver");
+    CPLStringList options;
+    options.SetNameValue("COMPRESS", "DEFLATE");
+    options.SetNameValue("PREDICTOR", "3");  // Floating-point differences: compress elevations well.
+    options.SetNameValue("TILED", "YES");
+    DatasetHandle dataset(driver->Create(temporary.c_str(), columns, rows, 1, GDT_Float64, options.List()));
+    if (!dataset) fail(target, "cannot create raster: " + GdalQuiet::last_error("GDAL error"));
+    fill_dataset(*dataset, raster, target);
+    CPLErrorReset();
+    dataset.reset();
+  } else {
+    // AAIGrid writes only by copying a finished dataset.
+    GDALDriver* memory = drivers->GetDriverByName("MEM");
+    GDALDriver* driver = drivers->GetDriverByName("AAIGrid");
+    if (!memory || !driver) fail(target, "GDAL has no AAIGrid driver");
+    DatasetHandle source(memory->Create("", columns, rows, 1, GDT_Float64, nullptr));
+    if (!source) fail(target, "cannot create raster: " + GdalQuiet::last_error("GDAL error"));
+    fill_dataset(*source, raster, target);
+    CPLStringList options;
+    options.SetNameValue("FORCE_CELLSIZE", "YES");
+    options.SetNameValue("SIGNIFICANT_DIGITS", "17");  // Doubles read back exactly.
+    DatasetHandle copy(driver->CreateCopy(temporary.c_str(), source.get(), FALSE, options.List(), nullptr, nullptr));
+    if (!copy) fail(target, "cannot create raster: " + GdalQuiet::last_error("GDAL error"));
+    CPLErrorReset();
+    copy.reset();
+  }
+  if (CPLGetLastErrorType() >= CE_Failure) fail(target, "cannot close raster: " + GdalQuiet::last_error("GDAL error"));
+}
+
+}  // namespace
+
+std::optional<RasterFormat> raster_format_from_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".asc") return RasterFormat::esri_ascii;
+  if (ext == ".tif" || ext == ".tiff") return RasterFormat::geotiff;
+  return std::nullopt;
+}
+
+std::optional<RasterFormat> raster_format_from_name(std::string_view name) {
+  if (name == "aaigrid") return RasterFormat::esri_ascii;
+  if (name == "gtiff") return RasterFormat::geotiff;
+  return std::nullopt;
+}
+
+std::string_view supported_raster_extensions() { return ".asc, .tif, .tiff"; }
+
+void write_raster(const std::filesystem::path& path, const Raster& raster, RasterFormat format) {
+  if (raster.columns == 0 || raster.rows == 0) fail(path, "an empty raster (0 columns or rows) cannot be written");
+  if (raster.columns > 0x7fffffff || raster.rows > 0x7fffffff || raster.values.size() != raster.columns * raster.rows)
+    fail(path, "the raster's size does not fit GDAL");
+  write_file_atomically_by_name(path, [&](const std::filesystem::path& temporary) {
+    write_with_gdal(temporary, path, raster, format);
+  });
+}
+
+void write_raster(const std::filesystem::path& path, const Raster& raster) {
+  const auto format = raster_format_from_path(path);
+  if (!format)
+    fail(path, "unknown raster format extension '" + path.extension().string() + "' (supported: " +
+                   std::string(supported_raster_extensions()) + ")");
+  write_raster(path, raster, *format);
+}
+
+Raster read_raster(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ParseError(name, 0, "cannot open: " + std::generic_category().message(errno));
+  ::close(fd);
+  const GdalQuiet quiet;
+  DatasetHandle dataset(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  if (!dataset || dataset->GetRasterCount() < 1)
+    throw ParseError(name, 0, "cannot open as a raster: " + GdalQuiet::last_error("no raster band"));
+  double transform[6];
+  if (dataset->GetGeoTransform(transform) != CE_None || transform[2] != 0 || transform[4] != 0 ||
+      transform[1] != -transform[5] || transform[5] >= 0)
+    throw ParseError(name, 0, "the raster's rows are not north-up with square cells");
+  Raster raster;
+  raster.columns = static_cast<std::size_t>(dataset->GetRasterXSize());
+  raster.rows = static_cast<std::size_t>(dataset->GetRasterYSize());
+  raster.west = transform[0];
+  raster.north = transform[3];
+  raster.cell_size = transform[1];
+  GDALRasterBand* band = dataset->GetRasterBand(1);
+  int has_nodata = 0;
+  const double nodata = band->GetNoDataValue(&has_nodata);
+  if (has_nodata) raster.nodata = nodata;
+  raster.values.resize(raster.columns * raster.rows);
+  if (band->RasterIO(GF_Read, 0, 0, dataset->GetRasterXSize(), dataset->GetRasterYSize(), raster.values.data(),
+                     dataset->GetRasterXSize(), dataset->GetRasterYSize(), GDT_Float64, 0, 0, nullptr) != CE_None)
+    throw ParseError(name, 0, "cannot read the cells: " + GdalQuiet::last_error("GDAL error"));
+  if (const OGRSpatialReference* srs = dataset->GetSpatialRef()) {
+    char* wkt = nullptr;
+    if (srs->exportToWkt(&wkt) == OGRERR_NONE && wkt) raster.crs_wkt = wkt;
+    CPLFree(wkt);
+  }
+  return raster;
+}
+
+}  // namespace tin::io
