@@ -132,7 +132,10 @@ Raster read_raster(const std::filesystem::path& path) {
   if (fd < 0) throw ParseError(name, 0, "cannot open: " + std::generic_category().message(errno));
   ::close(fd);
   const GdalQuiet quiet;
+  // GDAL reads an ESRI ASCII grid with decimals as Float32 unless told.
+  CPLSetThreadLocalConfigOption("AAIGRID_DATATYPE", "Float64");
   DatasetHandle dataset(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  CPLSetThreadLocalConfigOption("AAIGRID_DATATYPE", nullptr);
   if (!dataset || dataset->GetRasterCount() < 1)
     throw ParseError(name, 0, "cannot open as a raster: " + GdalQuiet::last_error("no raster band"));
   double transform[6];

@@ -16,7 +16,7 @@
 //   PATH: unknown raster format extension '.png' (supported: .asc, .tif, .tiff)
 //   PATH: an empty raster (0 columns or rows) cannot be written
 //   PATH: cannot create raster: <GDAL's message>
-// Reading (any GDAL raster, band 1) throws ParseError "PATH: cannot open as
+// Reading (any GDAL raster, band 1, as doubles; ESRI grids too) throws ParseError "PATH: cannot open as
 // a raster: <GDAL's message>" or "PATH: the raster's rows are not north-up".
 #pragma once
 
