@@ -55,7 +55,6 @@ int info_command(const std::vector<std::string>& raw) {
         .field("has_descriptions", !mesh.vertex_descriptions.empty())
         .field("crs", mesh.crs_wkt);
     json.end_object();
-    std::cout << '\n';
     return 0;
   }
   const auto d = [](double v) { return io::format_double(v); };

@@ -60,7 +60,6 @@ void json_report(const verify::VerificationReport& r, bool matched) {
   for (const std::string& e : r.examples) json.value(e);
   json.end_array();
   json.end_object();
-  std::cout << '\n';
 }
 
 void text_report(const std::string& tin, const verify::VerificationReport& r) {
