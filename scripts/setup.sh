@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config  # toolchain
-  libgtest-dev googletest                       # tests
+  libgtest-dev googletest libexpat1-dev         # tests (expat: an independent check of LandXML)
   libcgal-dev libgmp-dev libmpfr-dev            # the oracle in tests/ and bench/
   libbenchmark-dev                              # bench/
   gnuplot-nox                                   # figures of the experiments

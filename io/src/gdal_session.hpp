@@ -4,16 +4,28 @@
 // can be asked for.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include <cpl_error.h>
 #include <gdal.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
 
 #include "text_scan.hpp"
 
 namespace tin::io::detail {
 
 void register_gdal_drivers();
+
+// Closes a dataset (and so flushes it) when the handle goes.
+struct DatasetCloser {
+  void operator()(GDALDataset* d) const { GDALClose(d); }
+};
+using DatasetHandle = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+// The CRS as WKT, or "" when there is none.
+std::string crs_wkt_of(const OGRSpatialReference* srs);
 
 class GdalQuiet {
  public:

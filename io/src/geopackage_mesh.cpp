@@ -24,11 +24,6 @@
 namespace tin::io::detail {
 namespace {
 
-struct DatasetCloser {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
-using DatasetHandle = std::unique_ptr<GDALDataset, DatasetCloser>;
-
 [[noreturn]] void write_fail(const std::filesystem::path& target, const std::string& reason) {
   throw WriteError(target.string() + ": " + reason);
 }
@@ -133,11 +128,7 @@ Mesh read_geopackage(const std::filesystem::path& path) {
   // GeoPackage's "Undefined Cartesian SRS" (srs_id -1, as tin writes a TIN
   // without CRS) and "Undefined geographic SRS" (0) mean: no CRS.
   const bool undefined = srs && srs->GetName() && std::string_view(srs->GetName()).starts_with("Undefined ");
-  if (srs && !undefined) {
-    char* wkt = nullptr;
-    if (srs->exportToWkt(&wkt) == OGRERR_NONE && wkt) mesh.crs_wkt = wkt;
-    CPLFree(wkt);
-  }
+  if (!undefined) mesh.crs_wkt = crs_wkt_of(srs);
   const OGRFeatureDefn* point_fields = points->GetLayerDefn();
   const int id_field = point_fields->GetFieldIndex("id");
   const int description_field = point_fields->GetFieldIndex("description");

@@ -19,12 +19,8 @@
 namespace tin::io {
 namespace {
 
+using detail::DatasetHandle;
 using detail::GdalQuiet;
-
-struct DatasetCloser {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
-using DatasetHandle = std::unique_ptr<GDALDataset, DatasetCloser>;
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& reason) {
   throw WriteError(path.string() + ": " + reason);
@@ -156,11 +152,7 @@ Raster read_raster(const std::filesystem::path& path) {
   if (band->RasterIO(GF_Read, 0, 0, dataset->GetRasterXSize(), dataset->GetRasterYSize(), raster.values.data(),
                      dataset->GetRasterXSize(), dataset->GetRasterYSize(), GDT_Float64, 0, 0, nullptr) != CE_None)
     throw ParseError(name, 0, "cannot read the cells: " + GdalQuiet::last_error("GDAL error"));
-  if (const OGRSpatialReference* srs = dataset->GetSpatialRef()) {
-    char* wkt = nullptr;
-    if (srs->exportToWkt(&wkt) == OGRERR_NONE && wkt) raster.crs_wkt = wkt;
-    CPLFree(wkt);
-  }
+  raster.crs_wkt = detail::crs_wkt_of(dataset->GetSpatialRef());
   return raster;
 }
 
