@@ -1,0 +1,1 @@
+<LandXML><Surfaces><Surface><Definition surfType="TIN"><Pnts><P id="1">0 0 0</P><P id="2">0 1 0</P><P id="3">1 0 &amp;0</P></Pnts><Faces><F>1 2 3</F><F i="1">1 2 3</F></Faces></Definition></Surface></Surfaces></LandXML>
