@@ -80,6 +80,11 @@ TEST_F(CliFormats, BuildWritesEveryFormatAndConvertPassesThemOnExactly) {
   }
   EXPECT_EQ(slurp(dir_ / "ascii.ply").substr(0, 21), "ply\nformat ascii 1.0\n");
   EXPECT_EQ(slurp(dir_ / "last.ply"), slurp(first));  // Byte for byte after the whole chain.
+  // LandXML's point ids went on into the GeoPackage.
+  const Mesh from_gpkg = tin::io::read_mesh(dir_ / "tin.gpkg");
+  ASSERT_EQ(from_gpkg.vertex_ids.size(), original.vertices.size());
+  EXPECT_EQ(from_gpkg.vertex_ids.front(), "1");
+  EXPECT_EQ(from_gpkg.vertex_ids.back(), std::to_string(original.vertices.size()));
 
   // build straight to LandXML and GeoPackage gives the same TIN.
   for (const char* name : {"b.xml", "b.gpkg"}) {
@@ -301,6 +306,28 @@ TEST_F(CliFormats, RasterizeAPlanarTinGivesThePlaneAndNodataOutside) {
   EXPECT_EQ(huge.err, "tin rasterize: " + tin.string() +
                           ": a cell size of 1e-06 gives 5e+15 cells (at most 1000000000)\n");
   EXPECT_FALSE(fs::exists(dir_ / "x.tif"));
+}
+
+TEST_F(CliFormats, ProgressBarOnlyOnATerminalAndNotWhenQuiet) {
+  const fs::path points = file("p.xyz", random_points(2000, 9));
+  const fs::path tin = built_tin(points, "p.ply");
+  // script(1) (util-linux) runs the command on a pseudo-terminal.
+  const auto on_terminal = [&](const std::string& arguments) {
+    const fs::path log = dir_ / "terminal.txt";
+    const std::string command = "script -qec '" + std::string(TIN_EXECUTABLE) + " " + arguments + "' /dev/null >" +
+                                log.string() + " 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    return slurp(log);
+  };
+  const std::string shown = on_terminal("rasterize " + tin.string() + " -o " + (dir_ / "a.tif").string() + " --cell 0.5");
+  EXPECT_NE(shown.find("\rrasterize [##############################] 100%"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("\r\x1b[K"), std::string::npos) << shown;  // The bar is erased before the final message.
+  EXPECT_NE(shown.find("tin rasterize: wrote "), std::string::npos) << shown;
+  const std::string quiet =
+      on_terminal("rasterize " + tin.string() + " -o " + (dir_ / "b.tif").string() + " --cell 0.5 --quiet");
+  EXPECT_EQ(quiet, "");
+  const std::string verify = on_terminal("verify " + points.string() + " " + tin.string());
+  EXPECT_NE(verify.find("\rverify ["), std::string::npos) << verify;
 }
 
 // ---- messages ----------------------------------------------------------------------
