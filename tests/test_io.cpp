@@ -30,13 +30,57 @@
 #include "tin_io/mesh_writer.hpp"
 #include "tin_io/number_format.hpp"
 #include "tin_io/point_reader.hpp"
-#include "io_fixtures.hpp"
+
+#include "mesh_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace tin::io;
-using namespace io_fixtures;
+using tin::io::testing::expect_bit_identical;
+using tin::io::testing::tricky_mesh;
 
 namespace {
+
+// A fresh directory under the system temp directory, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("tin_io_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+  // Names of all entries, sorted: used to prove no temporary is left behind.
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good());
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 std::vector<PointRecord> points_from(const std::string& text) {
   std::istringstream in(text);
@@ -55,9 +99,35 @@ std::string point_error(const std::string& text) {
   return "<no exception>";
 }
 
+template <class F>
+std::string parse_error_of(F&& f) {
+  try {
+    f();
+  } catch (const ParseError& e) {
+    return e.what();
+  } catch (...) {
+    return "<other exception>";
+  }
+  return "<no exception>";
+}
+
+template <class F>
+std::string write_error_of(F&& f) {
+  try {
+    f();
+  } catch (const WriteError& e) {
+    return e.what();
+  } catch (...) {
+    return "<other exception>";
+  }
+  return "<no exception>";
+}
+
 std::string mesh_error(const std::string& text, MeshFormat format) {
   return parse_error_of([&] { parse_mesh(text, format, "m"); });
 }
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 }  // namespace
 
@@ -340,7 +410,6 @@ TEST(FormatDouble, ShortestRoundTrip) {
 // ---- mesh round trips --------------------------------------------------------
 
 namespace {
-
 
 class MeshRoundTrip : public ::testing::TestWithParam<std::string> {};
 

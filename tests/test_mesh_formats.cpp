@@ -17,7 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "io_fixtures.hpp"
+#include "io_test_support.hpp"
+#include "mesh_test_support.hpp"
 #include "tin_io/atomic_file.hpp"
 #include "tin_io/mesh_format.hpp"
 #include "tin_io/mesh_reader.hpp"
@@ -29,7 +30,7 @@
 
 namespace fs = std::filesystem;
 using namespace tin::io;
-using namespace io_fixtures;
+using namespace tin::io::testing;
 
 namespace {
 
@@ -63,7 +64,7 @@ TEST(PlyBinary, IsTheDefaultAndHasTheExpectedLayout) {
   TempDir dir;
   const Mesh mesh = square_mesh();
   write_mesh(dir / "m.ply", mesh.view());
-  const std::string bytes = read_text(dir / "m.ply");
+  const std::string bytes = read_bytes(dir / "m.ply");
   const std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 5\nproperty double x\nproperty double y\n"
       "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
@@ -83,7 +84,7 @@ TEST(PlyBinary, RoundTripIsBitIdenticalInBothEncodings) {
     const Mesh back = read_mesh(dir / "a.ply");  // The reader tells the encoding from the header.
     expect_bit_identical(original, back);
     write_mesh(dir / "b.ply", back.view(), format);
-    EXPECT_EQ(read_text(dir / "a.ply"), read_text(dir / "b.ply"));
+    EXPECT_EQ(read_bytes(dir / "a.ply"), read_bytes(dir / "b.ply"));
   }
 }
 
@@ -113,7 +114,7 @@ TEST(PlyBinary, ReadsBigEndianAndOtherTypes) {
 TEST(PlyBinary, TruncationAndBadRecordsAreExactErrors) {
   TempDir dir;
   write_mesh(dir / "m.ply", square_mesh().view());
-  const std::string bytes = read_text(dir / "m.ply");
+  const std::string bytes = read_bytes(dir / "m.ply");
   const std::size_t header = bytes.find("end_header\n") + 11;
   const auto error = [](const std::string& text) {
     return parse_error_of([&] { parse_mesh(text, MeshFormat::ply, "m.ply"); });
@@ -198,7 +199,7 @@ TEST_F(Reproducible, LandXmlHasTheStructureOfLandXml12) {
   Mesh mesh = square_mesh();
   mesh.crs_wkt = "EPSG:32633";
   write_mesh(dir / "ground.xml", mesh.view());
-  const ExpatDocument doc = ExpatDocument::parse(read_text(dir / "ground.xml"));
+  const ExpatDocument doc = ExpatDocument::parse(read_bytes(dir / "ground.xml"));
   ASSERT_EQ(doc.error, "");
   ASSERT_FALSE(doc.elements.empty());
   const XmlElement& root = doc.elements[0];
@@ -250,9 +251,9 @@ TEST_F(Reproducible, LandXmlRoundTripIsBitIdenticalAndByteIdentical) {
   EXPECT_EQ(back.vertex_ids[0], "1");  // Numbered when the mesh has no ids.
   Mesh renamed = back;
   write_mesh(dir / "a.xml", renamed.view());  // Same file name: same surface name.
-  const std::string first = read_text(dir / "a.xml");
+  const std::string first = read_bytes(dir / "a.xml");
   write_mesh(dir / "a.xml", read_mesh(dir / "a.xml").view());
-  EXPECT_EQ(read_text(dir / "a.xml"), first);
+  EXPECT_EQ(read_bytes(dir / "a.xml"), first);
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.xml"}));
 }
 
@@ -388,10 +389,10 @@ TEST(GeoPackage, ReadBackThroughGdalWithIdsDescriptionsAndCrs) {
   std::size_t i = 0;
   for (auto& feature : *points) {
     const OGRPoint* p = feature->GetGeometryRef()->toPoint();
-    EXPECT_EQ(bits(p->getX()), bits(mesh.vertices[i][0]));
-    EXPECT_EQ(bits(p->getY()), bits(mesh.vertices[i][1]));
-    EXPECT_EQ(bits(p->getZ()), bits(mesh.vertices[i][2]));
-    EXPECT_EQ(bits(feature->GetFieldAsDouble("elevation")), bits(mesh.vertices[i][2]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(p->getX()), std::bit_cast<std::uint64_t>(mesh.vertices[i][0]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(p->getY()), std::bit_cast<std::uint64_t>(mesh.vertices[i][1]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(p->getZ()), std::bit_cast<std::uint64_t>(mesh.vertices[i][2]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(feature->GetFieldAsDouble("elevation")), std::bit_cast<std::uint64_t>(mesh.vertices[i][2]));
     EXPECT_EQ(std::string(feature->GetFieldAsString("id")), mesh.vertex_ids[i]);
     EXPECT_EQ(std::string(feature->GetFieldAsString("description")), mesh.vertex_descriptions[i]);
     ++i;
@@ -402,9 +403,9 @@ TEST(GeoPackage, ReadBackThroughGdalWithIdsDescriptionsAndCrs) {
     ASSERT_EQ(ring->getNumPoints(), 4);  // Closed.
     for (int k = 0; k < 4; ++k) {
       const auto& v = mesh.vertices[mesh.triangles[t][static_cast<std::size_t>(k % 3)]];
-      EXPECT_EQ(bits(ring->getX(k)), bits(v[0]));
-      EXPECT_EQ(bits(ring->getY(k)), bits(v[1]));
-      EXPECT_EQ(bits(ring->getZ(k)), bits(v[2]));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(ring->getX(k)), std::bit_cast<std::uint64_t>(v[0]));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(ring->getY(k)), std::bit_cast<std::uint64_t>(v[1]));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(ring->getZ(k)), std::bit_cast<std::uint64_t>(v[2]));
     }
     EXPECT_EQ(feature->GetFieldAsInteger64("vertex_a"), mesh.triangles[t][0] + 1);
     ++t;
@@ -446,7 +447,7 @@ TEST(GeoPackage, FailuresLeaveNothingBehind) {
   EXPECT_EQ(write_error_of([&] { write_mesh(dir / "t.gpkg", bad_crs.view()); }),
             (dir / "t.gpkg").string() + ": the coordinate reference system is not understood by GDAL");
   EXPECT_TRUE(dir.entries().empty());
-  write_text(dir / "junk.gpkg", "not a database\n");
+  dir.write("junk.gpkg", "not a database\n");
   EXPECT_TRUE(parse_error_of([&] { read_mesh(dir / "junk.gpkg"); })
                   .starts_with((dir / "junk.gpkg").string() + ": cannot open as GeoPackage: "));
   EXPECT_EQ(parse_error_of([&] { read_mesh(dir / "none.gpkg"); }),
@@ -599,14 +600,14 @@ TEST(Printable, BinaryGarbageNeverReachesTheMessageRaw) {
     for (char& c : garbage) c = static_cast<char>(random());
     for (const char* name : {"g.xyz", "g.off", "g.ply", "g.obj", "g.xml"}) {
       const std::string prefix = std::string(name) == "g.off" ? "OFF\n" : std::string(name) == "g.ply" ? "ply\nformat ascii 1.0\n" : "";
-      write_text(dir / name, prefix + garbage);
+      dir.write(name, prefix + garbage);
       const std::string message = std::string(name) == "g.xyz" ? parse_error_of([&] { read_points(dir / name); })
                                                                : parse_error_of([&] { read_mesh(dir / name); });
       ASSERT_NE(message, "<no exception>") << name;
       EXPECT_TRUE(printable_message(message)) << name << ": " << message;
     }
   }
-  write_text(dir / "g.xyz", "1 2 3\n\x01\xff\xc3\xa9t\xe2\x82 4 5\n");
+  dir.write("g.xyz", "1 2 3\n\x01\xff\xc3\xa9t\xe2\x82 4 5\n");
   EXPECT_EQ(parse_error_of([&] { read_points(dir / "g.xyz"); }),
             (dir / "g.xyz").string() + ":2: '\\x01\\xff\xc3\xa9t\\xe2\\x82' is not a number");
 }

@@ -8,7 +8,8 @@
 // Formats, by extension or name:
 //   .asc          "aaigrid": ESRI ASCII grid (GDAL's AAIGrid driver, values
 //                 with 17 significant digits so that doubles read back
-//                 exactly; a ".prj" side file when the CRS is known)
+//                 exactly; the header's corner has GDAL's 12 decimals; a
+//                 ".prj" side file when the CRS is known)
 //   .tif, .tiff   "gtiff": GeoTIFF, one Float64 band, DEFLATE-compressed,
 //                 with the geotransform, the nodata value and the CRS
 // The file is written to a private temporary directory and renamed into

@@ -1,15 +1,12 @@
-// Helpers shared by the io tests: a scratch directory, whole-file text, the
-// message of the exception a call throws, and meshes whose coordinates stress
-// exact round trips.
+// What the mesh tests share: coordinates and meshes that stress exact round
+// trips, the bit-for-bit comparison of two meshes, a file's bytes, and the
+// message of the WriteError a call throws.
 #pragma once
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <atomic>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -23,78 +20,7 @@
 #include "tin_io/mesh.hpp"
 #include "tin_io/number_format.hpp"
 
-namespace io_fixtures {
-
-namespace fs = std::filesystem;
-using namespace tin::io;
-
-// A fresh directory under the system temp directory, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("tin_io_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
-  // Names of all entries, sorted: used to prove no temporary is left behind.
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
-
-inline void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good());
-}
-
-inline std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-template <class F>
-std::string parse_error_of(F&& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e.what();
-  } catch (...) {
-    return "<other exception>";
-  }
-  return "<no exception>";
-}
-
-template <class F>
-std::string write_error_of(F&& f) {
-  try {
-    f();
-  } catch (const WriteError& e) {
-    return e.what();
-  } catch (...) {
-    return "<other exception>";
-  }
-  return "<no exception>";
-}
-
-inline std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+namespace tin::io::testing {
 
 // Coordinates that stress shortest round-trip formatting.
 inline std::vector<double> tricky_doubles() {
@@ -159,10 +85,31 @@ inline void expect_bit_identical(const Mesh& a, const Mesh& b) {
   ASSERT_EQ(a.triangles.size(), b.triangles.size());
   for (std::size_t i = 0; i < a.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k)
-      ASSERT_EQ(bits(a.vertices[i][k]), bits(b.vertices[i][k]))
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(a.vertices[i][k]), std::bit_cast<std::uint64_t>(b.vertices[i][k]))
           << "vertex " << i << " axis " << k << ": " << format_double(a.vertices[i][k]) << " vs "
           << format_double(b.vertices[i][k]);
   EXPECT_EQ(a.triangles, b.triangles);
 }
 
-}  // namespace io_fixtures
+inline std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// The what() of the WriteError that f() throws, or "<no exception>" /
+// "<other exception>".
+template <class F>
+std::string write_error_of(F&& f) {
+  try {
+    f();
+  } catch (const WriteError& e) {
+    return e.what();
+  } catch (...) {
+    return "<other exception>";
+  }
+  return "<no exception>";
+}
+
+}  // namespace tin::io::testing
