@@ -232,11 +232,24 @@ TEST_F(Reproducible, LandXmlHasTheStructureOfLandXml12) {
   EXPECT_EQ(points[1]->text, "0 1 2");
   // Faces by point id, in the TIN's (counter-clockwise in E, N) order.
   EXPECT_EQ(faces[0]->text, "101 102 200");
+  // The descriptions, as survey points named by the same ids.
+  const auto survey = doc.all("LandXML/CgPoints/CgPoint");
+  ASSERT_EQ(survey.size(), 5u);
+  EXPECT_EQ(survey[4]->attributes.at("name"), "200");
+  EXPECT_EQ(survey[4]->attributes.at("desc"), "centre & <top>");
+  EXPECT_EQ(survey[4]->text, "0.5 0.5 5");
   // Nothing but these elements.
   for (const auto& e : doc.elements)
     EXPECT_TRUE(e.path == "LandXML" || e.path.starts_with("LandXML/Units") || e.path == "LandXML/CoordinateSystem" ||
-                e.path == "LandXML/Application" || e.path.starts_with("LandXML/Surfaces"))
+                e.path == "LandXML/Application" || e.path.starts_with("LandXML/CgPoints") ||
+                e.path.starts_with("LandXML/Surfaces"))
         << e.path;
+  // And back: ids, descriptions and CRS.
+  const Mesh back = read_mesh(dir / "ground.xml");
+  EXPECT_EQ(back.vertex_ids, mesh.vertex_ids);
+  EXPECT_EQ(back.vertex_descriptions, mesh.vertex_descriptions);
+  EXPECT_EQ(back.crs_wkt, "EPSG:32633");
+  EXPECT_EQ(back.triangles, mesh.triangles);
 }
 
 TEST_F(Reproducible, LandXmlRoundTripIsBitIdenticalAndByteIdentical) {

@@ -66,12 +66,18 @@ class LandXmlReader {
   std::unordered_map<std::int64_t, std::uint32_t> vertex_of_id_;
   std::unordered_map<std::int64_t, std::size_t> line_of_id_;
   std::vector<FaceRecord> faces_;
+  std::unordered_map<std::string, std::string> description_of_name_;  // <CgPoint name= desc=>
 };
 
 void LandXmlReader::start(std::string_view element) {
   if (path_.empty() && element != "LandXML") fail(xml_.line(), "root element is " + quote(element) + ", expected 'LandXML'");
   path_.push_back(element);
   if (path_.size() == 3 && path_[1] == "Surfaces" && element == "Surface") ++surfaces_seen_;
+  if (path_.size() == 3 && path_[1] == "CgPoints" && element == "CgPoint") {
+    const XmlAttribute* name = xml_.attribute("name");
+    const XmlAttribute* description = xml_.attribute("desc");
+    if (name && description) description_of_name_.emplace(std::string(trim_blanks(name->value)), description->value);
+  }
   if (path_.size() == 2 && element == "CoordinateSystem" && mesh_.crs_wkt.empty()) {
     if (const XmlAttribute* wkt = xml_.attribute("ogcWktCode")) mesh_.crs_wkt = wkt->value;
     else if (const XmlAttribute* epsg = xml_.attribute("epsgCode")) mesh_.crs_wkt = "EPSG:" + epsg->value;
@@ -145,6 +151,14 @@ Mesh LandXmlReader::read() {
     }
     mesh_.triangles.push_back(triangle);
   }
+  // Descriptions of survey points named like the surface's points.
+  bool any_description = false;
+  for (const std::string& id : mesh_.vertex_ids) {
+    const auto it = description_of_name_.find(id);
+    mesh_.vertex_descriptions.push_back(it == description_of_name_.end() ? std::string() : it->second);
+    any_description |= it != description_of_name_.end();
+  }
+  if (!any_description) mesh_.vertex_descriptions.clear();
   return std::move(mesh_);
 }
 

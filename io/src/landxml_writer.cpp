@@ -1,4 +1,5 @@
 // LandXML 1.2 TIN surface: see mesh_writer.hpp for the layout.
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -81,27 +82,45 @@ void write_landxml(std::ostream& os, const MeshView& mesh, std::string_view surf
     append_escaped(b, mesh.crs_wkt);
     b += "\"/>\n";
   }
-  b += "  <Application name=\"tin\" manufacturer=\"tin\" version=\"0.1.0\"/>\n"
-       "  <Surfaces>\n"
-       "    <Surface name=\"";
-  append_escaped(b, surface_name);
-  b += "\">\n      <Definition surfType=\"TIN\">\n        <Pnts>\n";
+  b += "  <Application name=\"tin\" manufacturer=\"tin\" version=\"0.1.0\"/>\n";
   const bool own_ids = ids_usable(mesh.vertex_ids);
   const auto append_id = [&](std::size_t i) {
     if (own_ids) b += mesh.vertex_ids[i];
     else append_uint(b, i + 1);
   };
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto& v = mesh.vertices[i];
-    b += "          <P id=\"";
-    append_id(i);
-    b += "\">";
-    // LandXML's order: northing, easting, elevation.
+  // LandXML's order: northing, easting, elevation.
+  const auto append_nez = [&](const std::array<double, 3>& v) {
     append_double(b, v[1]);
     b += ' ';
     append_double(b, v[0]);
     b += ' ';
     append_double(b, v[2]);
+  };
+  // A TIN's <P> has no description: survey points with descriptions go to
+  // <CgPoints>, named by the same ids, as survey software exchanges them.
+  if (!mesh.vertex_descriptions.empty()) {
+    b += "  <CgPoints>\n";
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+      b += "    <CgPoint name=\"";
+      append_id(i);
+      b += "\" desc=\"";
+      append_escaped(b, mesh.vertex_descriptions[i]);
+      b += "\">";
+      append_nez(mesh.vertices[i]);
+      b += "</CgPoint>\n";
+      if (!w.maybe_flush()) return;
+    }
+    b += "  </CgPoints>\n";
+  }
+  b += "  <Surfaces>\n"
+       "    <Surface name=\"";
+  append_escaped(b, surface_name);
+  b += "\">\n      <Definition surfType=\"TIN\">\n        <Pnts>\n";
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    b += "          <P id=\"";
+    append_id(i);
+    b += "\">";
+    append_nez(mesh.vertices[i]);
     b += "</P>\n";
     if (!w.maybe_flush()) return;
   }

@@ -8,8 +8,8 @@
 // coordinate), y the northing (latitude-like) and z the elevation.
 //
 // Which formats keep the attributes (see mesh_writer.hpp): LandXML keeps the
-// ids (as P ids, when they are positive integers) and the CRS; GeoPackage
-// keeps ids, descriptions and the CRS; OFF, PLY and OBJ keep none of them.
+// ids (as P ids, when they are positive integers), the descriptions (as
+// CgPoints) and the CRS; GeoPackage keeps all three; OFF, PLY and OBJ none.
 #pragma once
 
 #include <array>

@@ -23,7 +23,8 @@
 //         and the <F>ID ID ID</F> of <Faces> (by point id, in any order
 //         relative to the points), faces with i="1" (invisible) skipped. The
 //         CRS comes from <CoordinateSystem ogcWktCode=...> or epsgCode
-//         ("EPSG:N"). Other elements are read over; units are not converted.
+//         ("EPSG:N"); descriptions from <CgPoints><CgPoint name="ID" desc=...>
+//         whose name is a point id. Other elements are read over; units are not converted.
 //         XML is checked by a strict tokenizer (src/xml_tokenizer.hpp lists
 //         its messages, all "PATH:LINE: malformed XML: REASON").
 //   .gpkg GeoPackage through GDAL, as mesh_writer.hpp writes it: layer

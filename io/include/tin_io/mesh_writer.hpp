@@ -28,7 +28,9 @@
 //         their corners by those ids, counter-clockwise with x = easting (as
 //         Civil 3D writes them: the order of the numbers inside <P> does not
 //         change the winding, which is a property of the (E, N) plane).
-//         Descriptions are not written (a TIN's <P> has no place for them).
+//         With descriptions, a <CgPoints> block before <Surfaces> holds
+//         <CgPoint name="ID" desc="DESCRIPTION">N E Z</CgPoint> per vertex (a
+//         TIN's <P> has no place for a description).
 //   .gpkg OGC GeoPackage through GDAL: layer "points" (3D Point; fields id,
 //         elevation, description; feature i+1 is vertex i) and layer
 //         "triangles" (3D Polygon, one triangle per feature as a closed ring
