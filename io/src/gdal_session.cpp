@@ -1,12 +1,25 @@
 #include "gdal_session.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <mutex>
+#include <system_error>
+
+#include "tin_io/errors.hpp"
 
 namespace tin::io::detail {
 
 void register_gdal_drivers() {
   static std::once_flag once;
   std::call_once(once, [] { GDALAllRegister(); });
+}
+
+void require_readable(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ParseError(path.string(), 0, "cannot open: " + std::generic_category().message(errno));
+  ::close(fd);
 }
 
 std::string crs_wkt_of(const OGRSpatialReference* srs) {

@@ -4,6 +4,7 @@
 // can be asked for.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,10 @@ struct DatasetCloser {
   void operator()(GDALDataset* d) const { GDALClose(d); }
 };
 using DatasetHandle = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+// Throws ParseError(path, 0, "cannot open: <strerror>") unless the file can
+// be opened for reading: the messages of the text readers, not GDAL's.
+void require_readable(const std::filesystem::path& path);
 
 // The CRS as WKT, or "" when there is none.
 std::string crs_wkt_of(const OGRSpatialReference* srs);

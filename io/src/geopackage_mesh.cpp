@@ -1,11 +1,6 @@
 // A TIN as an OGC GeoPackage, through GDAL/OGR: see mesh_writer.hpp and
 // mesh_reader.hpp for the layout.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <bit>
-#include <cerrno>
-#include <system_error>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -110,10 +105,7 @@ void write_geopackage(const std::filesystem::path& path, const std::filesystem::
 
 Mesh read_geopackage(const std::filesystem::path& path) {
   const std::string name = path.string();
-  // The usual "cannot open" messages, not GDAL's.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw ParseError(name, 0, "cannot open: " + std::generic_category().message(errno));
-  ::close(fd);
+  detail::require_readable(path);
   const GdalQuiet quiet;
   DatasetHandle dataset(
       GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));

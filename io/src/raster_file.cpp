@@ -1,12 +1,7 @@
 #include "tin_io/raster.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <memory>
 #include <string>
-#include <system_error>
 
 #include <cpl_string.h>
 #include <gdal_priv.h>
@@ -124,9 +119,7 @@ void write_raster(const std::filesystem::path& path, const Raster& raster) {
 
 Raster read_raster(const std::filesystem::path& path) {
   const std::string name = path.string();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw ParseError(name, 0, "cannot open: " + std::generic_category().message(errno));
-  ::close(fd);
+  detail::require_readable(path);
   const GdalQuiet quiet;
   // GDAL reads an ESRI ASCII grid with decimals as Float32 unless told.
   CPLSetThreadLocalConfigOption("AAIGRID_DATATYPE", "Float64");
