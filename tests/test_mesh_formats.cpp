@@ -624,3 +624,13 @@ TEST(Printable, BinaryGarbageNeverReachesTheMessageRaw) {
   EXPECT_EQ(parse_error_of([&] { read_points(dir / "g.xyz"); }),
             (dir / "g.xyz").string() + ":2: '\\x01\\xff\xc3\xa9t\\xe2\\x82' is not a number");
 }
+
+TEST(Printable, EveryParseErrorReasonIsEscapedOnce) {
+  const ParseError raw("f.txt", 3, std::string("bad byte \x1b[31m\xff here"));
+  EXPECT_STREQ(raw.what(), "f.txt:3: bad byte \\x1b[31m\\xff here");
+  EXPECT_EQ(raw.reason, "bad byte \\x1b[31m\\xff here");
+  const ParseError escaped("f.txt", 3, raw.reason);  // Already escaped: unchanged.
+  EXPECT_EQ(escaped.reason, raw.reason);
+  const ParseError accents("f.txt", 0, "point 'Hôtel de Ville' \xe2\x86\x92 ok");
+  EXPECT_STREQ(accents.what(), "f.txt: point 'Hôtel de Ville' \xe2\x86\x92 ok");
+}

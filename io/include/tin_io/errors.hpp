@@ -12,7 +12,8 @@ namespace tin::io {
 // A bad or unreadable input. what() is exactly "PATH:LINE: REASON", or
 // "PATH: REASON" when no line applies (line == 0: the file cannot be opened or
 // read, or the problem concerns the file as a whole). The parts are kept so
-// that callers and tests can inspect them without parsing what().
+// that callers and tests can inspect them without parsing what(). REASON never
+// holds a control byte or invalid UTF-8: such bytes appear as \xNN.
 struct ParseError : std::runtime_error {
   std::string path;
   std::size_t line;  // 1-based; 0 = not about a particular line
