@@ -26,7 +26,11 @@ namespace tin::cli {
 const char* const kBuildUsage =
     "usage: tin build INPUT... -o OUTPUT [options]\n"
     "  INPUT...           point files, merged in the order given; the format by extension or --format\n"
-    "  -o, --output FILE  the TIN: .off, .ply or .obj (written to a temporary file, then renamed)\n"
+    "  -o, --output FILE  the TIN: .off, .ply (binary), .obj, .xml (LandXML) or .gpkg\n"
+    "                     (written to a temporary file, then renamed)\n"
+    "  --output-format NAME  off, ply, ply-ascii, obj, landxml or gpkg, whatever the extension\n"
+    "  --ascii, --ply-ascii  write PLY as ASCII (default: binary little-endian)\n"
+    "  --quiet            no messages on standard error\n"
     "  --locate METHOD    walk (default: the fastest exact build), dag (history DAG) or bucket\n"
     "                     (conflict lists), the paper's methods\n"
     "  --order ORDER      random, given (file order) or spatial (BRIO along a Hilbert curve);\n"
@@ -104,9 +108,10 @@ int build_command(const std::vector<std::string>& raw) {
     return 0;
   }
   std::set<std::string> valued = point_input_option_names();
-  valued.insert({"output", "locate", "order", "seed", "duplicates"});
+  valued.insert({"output", "locate", "order", "seed", "duplicates", "output-format"});
   const Arguments args(expand_optional_utm_zone(raw), with_geographic_valued_options(valued),
-                       with_geographic_flags({"stats"}));
+                       with_geographic_flags({"stats", "ascii", "ply-ascii", "quiet"}));
+  const bool quiet = args.flag("quiet");
   const GeographicOptions geographic = parse_geographic_options(args);
   if (args.positional().empty()) throw UsageError("expected an INPUT file\n" + build_usage());
   const auto output_arg = args.value("output");
@@ -120,7 +125,8 @@ int build_command(const std::vector<std::string>& raw) {
   options.max_versions = 0;        // and nobody undoes it.
   const InsertionOrder order = args.value("order") ? parse_order(*args.value("order")) : InsertionOrder::automatic;
   const DuplicatePolicy duplicate_policy = parse_duplicates(args.value_or("duplicates", "keep-first"));
-  const io::MeshFormat format = output_format(output);  // Fail before any work.
+  // Fail before any work.
+  const io::MeshFormat format = output_mesh_format(output, args.value("output-format"), ascii_requested(args));
   const io::PointReadOptions read_options = point_read_options(args);
   for (const std::string& input : args.positional())
     io::resolve_point_format(input, read_options);  // An unknown extension fails before any work too.
@@ -183,11 +189,11 @@ int build_command(const std::vector<std::string>& raw) {
     if (duplicate_policy == DuplicatePolicy::error)
       throw io::ParseError(in.path_of(d.input_index), points.source_line[d.input_index],
                            "duplicate point: same x and y as " + other_point(in, d.input_index, first));
-    if (k < 10)
+    if (k < 10 && !quiet)
       std::fprintf(stderr, "tin build: %s: duplicate of %s %s\n", in.where(d.input_index).c_str(),
                    other_point(in, d.input_index, first).c_str(), fate);
   }
-  if (batch.duplicates.size() > 10)
+  if (batch.duplicates.size() > 10 && !quiet)
     std::fprintf(stderr, "tin build: %zu duplicate points in all\n", batch.duplicates.size());
 
   const auto write_start = Clock::now();
@@ -198,18 +204,22 @@ int build_command(const std::vector<std::string>& raw) {
   std::vector<VertexId> vertex_order;
   std::vector<std::size_t> input_of_vertex;
   vertex_order.reserve(points.size() - batch.duplicates.size());
+  input_of_vertex.reserve(vertex_order.capacity());
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]), input_of_vertex.push_back(i);
   io::Mesh mesh = export_mesh(tin, vertex_order);
   if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
   if (!z_of_vertex.empty())
     for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
+  // The input's point ids, descriptions and CRS, for the formats that hold them.
+  attach_point_attributes(mesh, input_of_vertex, points.id, points.description, points.crs_wkt);
   io::write_mesh(output, mesh.view(), format);
   if (fitted) io::write_frame_file(frame_path_for(output), fitted->frame);
   const double write_s = seconds_since(write_start);
 
-  std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
-               mesh.vertices.size(), mesh.triangles.size());
+  if (!quiet)
+    std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
+                 mesh.vertices.size(), mesh.triangles.size());
   if (args.flag("stats")) {
     const Statistics& s = tin.statistics();
     JsonWriter json(std::cout, JsonWriter::Layout::one_line);

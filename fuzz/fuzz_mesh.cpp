@@ -1,5 +1,5 @@
-// The mesh readers (mesh_reader.hpp). Built once per format, OFF, PLY and
-// OBJ, with TIN_FUZZ_MESH_FORMAT naming it, so each has its own corpus.
+// The mesh readers (mesh_reader.hpp). Built once per format, OFF, PLY (ASCII
+// and binary), OBJ and LandXML, with TIN_FUZZ_MESH_FORMAT naming it, so each has its own corpus.
 #include "fuzz_target.hpp"
 #include "tin_io/mesh_reader.hpp"
 

@@ -1,8 +1,9 @@
-# tin_io: reading point files and writing/reading meshes for the CLI.
-# Standard C++ plus POSIX (open/fsync for atomic replacement), GDAL for
-# rasters and vector layers, and GeographicLib (below); deliberately
-# independent of tin_core, so it builds and is tested on its own.
-find_package(GDAL REQUIRED)
+# tin_io: reading point files and writing/reading meshes and rasters for the
+# CLI. Standard C++ plus POSIX (open/fsync for atomic replacement), GDAL
+# (rasters and vector layers in; GeoPackage, GeoTIFF, ESRI grids out) and
+# GeographicLib (below); deliberately independent of tin_core, so it builds
+# and is tested on its own.
+find_package(GDAL CONFIG REQUIRED)
 add_library(tin_io
   src/errors.cpp
   src/text_scan.cpp
@@ -19,6 +20,14 @@ add_library(tin_io
   src/atomic_file.cpp
   src/mesh_writer.cpp
   src/mesh_reader.cpp
+  src/xml_tokenizer.cpp
+  src/landxml_writer.cpp
+  src/landxml_reader.cpp
+  src/gdal_session.cpp
+  src/geopackage_mesh.cpp
+  src/raster_file.cpp
+  src/rasterize.cpp
+  src/mesh_statistics.cpp
 )
 target_include_directories(tin_io
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -19,10 +19,10 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-sanitize --output-on-failure -j2
 
 # Fuzzing: every reader for TIN_FUZZ_SECONDS (default 15) seconds.
-fuzz_targets="xyz pnezd las off ply obj edit_script"
+fuzz_targets="xyz pnezd las off ply obj landxml edit_script"
 if [ ! -f build-fuzz/CMakeCache.txt ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTIN_FUZZ=ON \
-        -DTIN_BUILD_TESTS=OFF -DTIN_BUILD_BENCH=OFF >/dev/null
+        -DTIN_BUILD_TESTS=OFF -DTIN_BUILD_BENCH=OFF -DTIN_BUILD_PLUGIN=OFF >/dev/null
 fi
 cmake --build build-fuzz -j2 --target $(for t in $fuzz_targets; do printf 'fuzz_%s ' "$t"; done) \
   | { grep -Ev '^\[[0-9]+/[0-9]+\] ' || true; }

@@ -9,3 +9,8 @@ tin_add_test(test_las SOURCES test_las.cpp LIBS tin_io)
 # Rasters and point layers through GDAL, inputs made with GDAL in the test.
 find_package(GDAL REQUIRED)
 tin_add_test(test_gdal_input SOURCES test_gdal_input.cpp LIBS tin_io GDAL::GDAL)
+# The formats beyond text meshes: binary PLY, LandXML (its structure checked
+# with expat, an independent parser), GeoPackage and rasters (read back with
+# GDAL itself), rasterization, tin info's measures, escaped messages.
+find_package(EXPAT REQUIRED)
+tin_add_test(test_mesh_formats SOURCES test_mesh_formats.cpp LIBS tin_io GDAL::GDAL EXPAT::EXPAT)

@@ -321,5 +321,5 @@ TEST(PointInput, FilesReadInBlocksGiveTheSameTableAsMemory) {
   EXPECT_EQ(parse_error_of([&] { read_delimited_points(dir.write("e.xyz", "\n")); }),
             (dir / "e.xyz").string() + ": no points in input");
   EXPECT_EQ(parse_error_of([&] { read_delimited_points(dir.write("b.xyz", "\xEF\xBB")); }),
-            (dir / "b.xyz").string() + ":1: '\xEF\xBB' is not a number");
+            (dir / "b.xyz").string() + ":1: '\\xef\\xbb' is not a number");
 }
