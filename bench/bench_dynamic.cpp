@@ -2,7 +2,7 @@
 // sequence and restore(), against CGAL's Delaunay_triangulation_2 (plain and
 // with Triangulation_hierarchy_2) on the same sequences in the same run.
 //
-//   tin-bench-dynamic [--quick] [--json PATH] [--write-steady-script DIR]
+//   tin-bench-dynamic [--quick] [--reps R] [--json PATH] [--write-steady-script DIR]
 //
 // 1. deletion: remove 10% of n points (random vertices) from a built TIN.
 // 2. steady state: n live points, then m operations alternating a removal of
@@ -18,7 +18,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <memory>
+#include <type_traits>
 #include <random>
 #include <string>
 #include <tuple>
@@ -54,6 +57,16 @@ struct Row {
 };
 std::vector<Row> rows;
 
+// Every timed loop runs `reps` times on fresh structures and reports its best
+// run: on a shared machine the best run is the one least disturbed.
+int reps = 1;
+template <class Run>
+double best_of(Run&& run) {
+  double best = run();
+  for (int r = 1; r < reps; ++r) best = std::min(best, run());
+  return best;
+}
+
 void report(const std::string& experiment, const std::string& contender, double ns, const std::string& note = "") {
   rows.push_back({experiment, contender, ns, note});
   std::printf("%-14s %-34s %10.0f ns/op  %s\n", experiment.c_str(), contender.c_str(), ns, note.c_str());
@@ -79,8 +92,7 @@ void deletion(std::size_t n) {
   victims.erase(std::unique(victims.begin(), victims.end()), victims.end());
   std::shuffle(victims.begin(), victims.end(), random);
   const std::string name = "delete 10% of " + std::to_string(n);
-  double cgal_ns = 0;
-  {
+  const double cgal_ns = best_of([&] {
     CgalIndexed dt;
     std::vector<std::pair<Kernel::Point_2, std::size_t>> indexed;
     for (std::size_t i = 0; i < n; ++i) indexed.push_back({{points[i].x, points[i].y}, i});
@@ -89,9 +101,9 @@ void deletion(std::size_t n) {
     for (auto v : dt.finite_vertex_handles()) handles[v->info()] = v;
     const auto start = Clock::now();
     for (std::size_t v : victims) dt.remove(handles[v]);
-    cgal_ns = seconds_since(start) * 1e9 / double(victims.size());
-    report(name, "CGAL Delaunay_triangulation_2", cgal_ns);
-  }
+    return seconds_since(start) * 1e9 / double(victims.size());
+  });
+  report(name, "CGAL Delaunay_triangulation_2", cgal_ns);
   for (const auto& [label, locate, removal] :
        {std::tuple{"ours (walk, no DAG: ears in place)", tin::LocateMethod::walk, tin::RemovalMethod::automatic},
         std::tuple{"ours (walk, paper's scratch D_Gamma)", tin::LocateMethod::walk,
@@ -99,11 +111,13 @@ void deletion(std::size_t n) {
         std::tuple{"ours (history DAG kept up)", tin::LocateMethod::history_dag, tin::RemovalMethod::automatic}}) {
     tin::Options options = ours(locate, false, false);
     options.removal = removal;
-    tin::Triangulation t(options);
-    const tin::BatchResult batch = t.insert_batch(points, {}, tin::InsertionOrder::spatial);
-    const auto start = Clock::now();
-    for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
-    const double ns = seconds_since(start) * 1e9 / double(victims.size());
+    const double ns = best_of([&] {
+      tin::Triangulation t(options);
+      const tin::BatchResult batch = t.insert_batch(points, {}, tin::InsertionOrder::spatial);
+      const auto start = Clock::now();
+      for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
+      return seconds_since(start) * 1e9 / double(victims.size());
+    });
     char note[64];
     std::snprintf(note, sizeof note, "CGAL/ours = %.2f", cgal_ns / ns);
     report(name, label, ns, note);
@@ -118,46 +132,48 @@ void steady_state(std::size_t n, std::size_t m) {
   std::vector<std::size_t> picks(m / 2);
   for (auto& p : picks) p = choose();
   const std::string name = "steady " + std::to_string(n);
-  auto cgal = [&](auto& dt, const char* label) {
-    using Handle = typename std::decay_t<decltype(dt)>::Vertex_handle;
-    std::vector<Handle> live;
-    for (const auto& p : base) live.push_back(dt.insert({p.x, p.y}));
-    const auto start = Clock::now();
-    for (std::size_t k = 0; k < m / 2; ++k) {
-      const std::size_t i = picks[k] % live.size();
-      dt.remove(live[i]);
-      live[i] = dt.insert({arrivals[k].x, arrivals[k].y});
-    }
-    const double ns = seconds_since(start) * 1e9 / double(m);
+  auto cgal = [&](auto type, const char* label) {
+    const double ns = best_of([&] {
+      typename decltype(type)::type dt;
+      std::vector<typename decltype(type)::type::Vertex_handle> live;
+      for (const auto& p : base) live.push_back(dt.insert({p.x, p.y}));
+      const auto start = Clock::now();
+      for (std::size_t k = 0; k < m / 2; ++k) {
+        const std::size_t i = picks[k] % live.size();
+        dt.remove(live[i]);
+        live[i] = dt.insert({arrivals[k].x, arrivals[k].y});
+      }
+      return seconds_since(start) * 1e9 / double(m);
+    });
     report(name, label, ns);
     return ns;
   };
-  double hierarchy_ns;
-  {
-    CgalDelaunay dt;
-    cgal(dt, "CGAL Delaunay_triangulation_2");
-  }
-  {
-    CgalHierarchy dt;
-    hierarchy_ns = cgal(dt, "CGAL Triangulation_hierarchy_2");
-  }
+  cgal(std::type_identity<CgalDelaunay>{}, "CGAL Delaunay_triangulation_2");
+  const double hierarchy_ns = cgal(std::type_identity<CgalHierarchy>{}, "CGAL Triangulation_hierarchy_2");
   for (const auto& [label, locate, journal] :
        {std::tuple{"ours (DAG + reorganization)", tin::LocateMethod::history_dag, false},
         std::tuple{"ours (DAG + reorg. + undo journal)", tin::LocateMethod::history_dag, true},
         std::tuple{"ours (walk: grid starts, ears)", tin::LocateMethod::walk, false},
         std::tuple{"ours (walk + undo journal)", tin::LocateMethod::walk, true}}) {
-    tin::Triangulation t(ours(locate, journal));
-    std::vector<tin::VertexId> live;
-    for (const auto& p : base) live.push_back(t.insert(p).vertex);
+    std::unique_ptr<tin::Triangulation> kept;  // The last run's, for the notes and the restore.
     std::size_t max_nodes = 0;
-    const auto start = Clock::now();
-    for (std::size_t k = 0; k < m / 2; ++k) {
-      const std::size_t i = picks[k] % live.size();
-      t.remove(live[i]);
-      live[i] = t.insert(arrivals[k]).vertex;
-      max_nodes = std::max<std::size_t>(max_nodes, t.statistics().dag_nodes);
-    }
-    const double ns = seconds_since(start) * 1e9 / double(m);
+    const double ns = best_of([&] {
+      auto t = std::make_unique<tin::Triangulation>(ours(locate, journal));
+      std::vector<tin::VertexId> live;
+      for (const auto& p : base) live.push_back(t->insert(p).vertex);
+      max_nodes = 0;
+      const auto start = Clock::now();
+      for (std::size_t k = 0; k < m / 2; ++k) {
+        const std::size_t i = picks[k] % live.size();
+        t->remove(live[i]);
+        live[i] = t->insert(arrivals[k]).vertex;
+        max_nodes = std::max<std::size_t>(max_nodes, t->statistics().dag_nodes);
+      }
+      const double run_ns = seconds_since(start) * 1e9 / double(m);
+      kept = std::move(t);
+      return run_ns;
+    });
+    tin::Triangulation& t = *kept;
     char note[160];
     std::snprintf(note, sizeof note, "hierarchy/ours = %.2f; reorganizations %llu, DAG nodes at most %.1f per live point",
                   hierarchy_ns / ns, (unsigned long long)t.statistics().reorganizations,
@@ -245,11 +261,12 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
+    else if (arg == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--write-steady-script" && i + 1 < argc) {
       write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]);
       return 0;
     } else {
-      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--json PATH] [--write-steady-script DIR]\n");
+      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
     }
   }
