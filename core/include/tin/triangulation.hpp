@@ -79,7 +79,7 @@ struct Options {
   // the live points (Section 4), so that its depth stays O(log n) under long
   // sequences of insertions and deletions. Undo survives it.
   bool reorganize = true;
-  RemovalMethod removal = RemovalMethod::automatic;
+  RemovalMethod removal = RemovalMethod::automatic;  // Cost only: the TIN and the swaps are the same.
 };
 
 // The outcome of inserting one point. When a vertex with the same (x, y)
@@ -159,7 +159,8 @@ class Triangulation {
                            InsertionOrder order = InsertionOrder::automatic);
 
   // Removes a live vertex, hull vertices included, by the paper's method:
-  // the Delaunay triangulation of its star polygon, then edge swaps in the
+  // the Delaunay triangulation of its star polygon (found in place for small
+  // stars outside the DAG, see RemovalMethod), then edge swaps in the
   // reverse order of an insertion. Returns false (and changes nothing) when
   // v is not live. The handle stays reserved: restoring an earlier version
   // brings the vertex back under the same handle.
