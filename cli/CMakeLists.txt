@@ -4,9 +4,11 @@ add_executable(tin
   arguments.cpp
   command_options.cpp
   build_command.cpp
+  geographic_options.cpp
   replay_command.cpp
   edit_script.cpp
   mesh_export.cpp
+  point_input_options.cpp
   experiments_command.cpp
 )
 target_link_libraries(tin PRIVATE tin_core tin_io tin_experiments)

@@ -14,7 +14,7 @@ packages=(
   gnuplot-nox                                   # figures of the experiments
   libgeographiclib-dev                          # io/: projections of geographic input
   libgdal-dev gdal-bin libsqlite3-dev sqlite3   # io/: rasters, vector layers, GeoPackage
-  clang                                         # libFuzzer targets of the readers
+  clang libclang-rt-14-dev                      # libFuzzer targets of the readers (and their sanitizer runtimes)
   # plugin/: ParaView 5.11 and its own VTK 9.2. paraview-dev does not declare
   # MPI, double-conversion and the Python headers, but its CMake config needs them.
   paraview paraview-dev python3-paraview
@@ -43,6 +43,17 @@ fi
 cmake --build build -j2 | { grep -Ev '^\[[0-9]+/[0-9]+\] ' || true; }
 
 if [ "${1:-}" = "--build-only" ]; then exit 0; fi
+
+# The ParaView plugin, installed under PREFIX/lib/paraview-5.11/plugins
+# (PREFIX: $TIN_PREFIX, default /usr/local).
+prefix="${TIN_PREFIX:-/usr/local}"
+sudo=""
+if [ ! -w "$prefix" ] && [ "$(id -u)" != 0 ]; then sudo="sudo"; fi
+$sudo cmake --install build --prefix "$prefix" >/dev/null
+plugins="$prefix/lib/paraview-5.11/plugins"
+echo "setup: the ParaView plugin is in $plugins/TerrainTIN; to load it at start-up:"
+echo "         export PV_PLUGIN_PATH=$plugins/TerrainTIN"
+echo "       or, to list it in Tools > Manage Plugins: export PV_PLUGIN_CONFIG_FILE=$plugins/TerrainTIN.plugins.xml"
 
 # The main job: the default terrain (a fractal surface sampled at 200 000
 # irregular points) to a TIN.
