@@ -19,4 +19,4 @@ add_executable(tin
   ${PROJECT_SOURCE_DIR}/experiments/experiments_command.cpp
 )
 target_include_directories(tin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tin PRIVATE tin_core tin_io tin_experiments tin_verify)
+target_link_libraries(tin PRIVATE tin_core tin_editing tin_io tin_experiments tin_verify)

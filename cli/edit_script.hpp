@@ -1,35 +1,25 @@
-// Edit scripts for `tin replay`: one command a line, '#' starts a comment.
-//   add ID X Y Z   insert a point with a user id (a survey point number or name)
-//   remove ID      remove the point with that id
-//   undo [K]       step K versions back (default 1)
-//   redo [K]       step K versions forward (default 1)
-// Coordinates: x (easting-like) then y (northing-like) then z (elevation).
+// Edit script files for `tin replay`: the format of tin_editing/edit_script.hpp
+// (add, remove, move, undo, redo; one command a line, '#' comments), read
+// from a file with the file's name in every message.
 #pragma once
 
-#include <cstddef>
-#include <cstdint>
 #include <filesystem>
-#include <istream>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "tin_editing/edit_script.hpp"
 
 namespace tin::cli {
 
-struct EditCommand {
-  enum class Kind { add, remove, undo, redo };
-  Kind kind;
-  std::string id;              // add, remove
-  double x = 0, y = 0, z = 0;  // add
-  std::uint64_t steps = 1;     // undo, redo
-  std::size_t line = 0;        // 1-based line in the script
-  std::string text;            // The line as written, for messages.
-};
+using editing::EditCommand;
 
-// Parses a whole script; malformed lines are io::ParseError naming the line
-// and quoting it. The script file is only read.
+// Parses a whole script; a malformed line is io::ParseError "PATH:LINE:
+// REASON in 'TEXT'" (reasons in tin_editing/edit_script.hpp). The file is
+// only read; "PATH: cannot open" and "PATH: cannot read" when it cannot be.
 std::vector<EditCommand> read_edit_script(const std::filesystem::path& path);
-// The same for a script in a stream; name_for_errors takes the place of the
-// path in messages (the fuzz target feeds it arbitrary bytes).
-std::vector<EditCommand> parse_edit_script(std::istream& in, const std::string& name_for_errors);
+// The same for text in memory; name_for_errors takes the place of PATH (the
+// fuzz target feeds it arbitrary bytes).
+std::vector<EditCommand> parse_edit_script(std::string_view text, const std::string& name_for_errors);
 
 }  // namespace tin::cli

@@ -181,6 +181,12 @@ int replay_command(const std::vector<std::string>& raw) {
         ++removes;
         break;
       }
+      case EditCommand::Kind::move:
+        // A move is one version in the editing layer (sessions, the VTK
+        // filter); replay's versions are the core's, one per insertion or
+        // removal, so it cannot make a move one version.
+        fail("tin replay takes no 'move' (tin session and the VTK filter do): remove the point and add it");
+        break;
       case EditCommand::Kind::undo: {
         const std::uint64_t available = tin.version() - tin.oldest_version();
         if (command.steps > available)

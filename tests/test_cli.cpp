@@ -158,7 +158,9 @@ TEST_F(Cli, ReplayErrorsNameTheLineAndWriteNothing) {
       {"add A 0 0\n", ":1: expected 'add ID X Y Z' in 'add A 0 0'"},
       {"add A 0 0 1\nundo 3\n", ":2: cannot undo 3 versions, only 1 to undo in 'undo 3'"},
       {"redo\n", ":1: cannot redo 1 versions, only 0 to redo in 'redo'"},
-      {"move A 1 1\n", ":1: unknown command 'move' (add, remove, undo, redo) in 'move A 1 1'"},
+      {"move A 1 1\n", ":1: expected 'move ID X Y Z' in 'move A 1 1'"},
+      {"add A 0 0 1\nmove A 1 1 1\n",
+       ":2: tin replay takes no 'move' (tin session and the VTK filter do): remove the point and add it in 'move A 1 1 1'"},
   };
   for (const Case& c : cases) {
     const fs::path script = file("bad.txt", c.script);
