@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <string_view>
-#include <unordered_set>
 
 namespace tin::editing {
 
@@ -24,9 +23,8 @@ SyncReport PointSetSync::rebuild(std::span<const KeyedPoint> points) {
   report.rebuilt = true;
   if (on_rebuild_) on_rebuild_();
   const std::vector<std::size_t> duplicates = tin_.load(points);
-  previous_.clear();
   waiting_.clear();
-  loaded_.assign(points.begin(), points.end());
+  last_.assign(points.begin(), points.end());
   for (std::size_t i : duplicates) waiting_.emplace(points[i].key, Remembered{points[i].xy, points[i].z, points[i].row});
   report.added = points.size() - duplicates.size();
   report.waiting_duplicates = waiting_.size();
@@ -34,12 +32,13 @@ SyncReport PointSetSync::rebuild(std::span<const KeyedPoint> points) {
   return report;
 }
 
-void PointSetSync::remember_loaded_set() {
-  if (loaded_.empty()) return;
-  previous_.reserve(loaded_.size());
-  for (const KeyedPoint& p : loaded_) previous_.emplace(p.key, Remembered{p.xy, p.z, p.row});
-  loaded_.clear();
-  loaded_.shrink_to_fit();
+const KeyedPoint* PointSetSync::in_current_set(const PointKey& key) {
+  if (current_index_.empty() && !current_.empty()) {
+    current_index_.reserve(current_.size());
+    for (std::size_t i = 0; i < current_.size(); ++i) current_index_.emplace(current_[i].key.view(), i);
+  }
+  const auto it = current_index_.find(key.view());
+  return it == current_index_.end() ? nullptr : &current_[it->second];
 }
 
 KeyedPoint PointSetSync::with_assigned_row(const KeyedPoint& point) const {
@@ -58,11 +57,10 @@ void PointSetSync::place(const KeyedPoint& point, SyncReport& report) {
     return;
   }
   if (r.status == EditStatus::point_exists) {
-    const auto holder = previous_.find(r.other_key);
-    if (holder != previous_.end() && holder->first != point.key && holder->second.row > point.row) {
-      const PointKey holder_key = holder->first;
-      tin_.remove(holder_key);
-      waiting_.emplace(holder_key, holder->second);
+    const KeyedPoint* holder = in_current_set(r.other_key);
+    if (holder && !(holder->key == point.key) && holder->row > point.row) {
+      tin_.remove(holder->key);
+      waiting_.emplace(holder->key, Remembered{holder->xy, holder->z, holder->row});
       if (tin_.add(with_assigned_row(point))) {
         ++report.added;
         return;
@@ -93,71 +91,73 @@ void PointSetSync::promote_waiting_at(Point2 xy, SyncReport& report) {
 
 SyncReport PointSetSync::sync(std::span<const KeyedPoint> points) {
   if (!synced_) return rebuild(points);
-  remember_loaded_set();
 
-  // What changed, by key; the rows of unchanged points are brought up to date.
-  std::vector<const KeyedPoint*> appeared, changed;
-  std::size_t kept = 0;
-  for (const KeyedPoint& p : points) {
-    const auto it = previous_.find(p.key);
-    if (it == previous_.end()) {
-      appeared.push_back(&p);
-      continue;
+  // What changed, by key. The sets side by side first, while their keys
+  // agree; then the rest of each matched by key.
+  std::vector<const KeyedPoint*> appeared;
+  std::vector<std::pair<const KeyedPoint*, const KeyedPoint*>> changed;  // New, old.
+  std::vector<const KeyedPoint*> gone;
+  auto compare = [&](const KeyedPoint& now, const KeyedPoint& before) {
+    if (!(now.xy == before.xy) || now.z != before.z) {
+      changed.push_back({&now, &before});
+    } else if (now.row != before.row && !waiting_.empty()) {
+      // Rows decide keep-first among duplicates: keep the waiting ones' up to date.
+      if (const auto w = waiting_.find(now.key); w != waiting_.end()) w->second.row = now.row;
     }
-    ++kept;
-    Remembered& old = it->second;
-    if (!(old.xy == p.xy) || old.z != p.z) {
-      changed.push_back(&p);
-    } else if (old.row != p.row) {
-      old.row = p.row;
-      if (const auto w = waiting_.find(p.key); w != waiting_.end()) w->second.row = p.row;
+  };
+  std::size_t i = 0, j = 0;
+  for (; i < points.size() && j < last_.size() && points[i].key == last_[j].key; ++i, ++j) compare(points[i], last_[j]);
+  if (i < points.size() || j < last_.size()) {
+    std::unordered_map<std::string_view, std::size_t> rest;
+    rest.reserve(last_.size() - j);
+    for (std::size_t k = j; k < last_.size(); ++k) rest.emplace(last_[k].key.view(), k);
+    std::vector<bool> matched(last_.size() - j, false);
+    for (; i < points.size(); ++i) {
+      const auto it = rest.find(points[i].key.view());
+      if (it == rest.end()) {
+        appeared.push_back(&points[i]);
+      } else {
+        matched[it->second - j] = true;
+        compare(points[i], last_[it->second]);
+      }
     }
-  }
-  std::vector<PointKey> gone;
-  if (kept < previous_.size()) {
-    std::unordered_set<std::string_view> present;
-    present.reserve(points.size());
-    for (const KeyedPoint& p : points) present.insert(p.key.view());
-    for (const auto& [key, remembered] : previous_)
-      if (!present.count(key.view())) gone.push_back(key);
+    for (std::size_t k = j; k < last_.size(); ++k)
+      if (!matched[k - j]) gone.push_back(&last_[k]);
   }
 
   const std::size_t edits = appeared.size() + changed.size() + gone.size();
   if (double(edits) > rebuild_fraction_ * double(points.size() + 1)) return rebuild(points);
 
   SyncReport report;
+  current_ = points;
+  current_index_.clear();
   tin_.begin_batch();
-  for (const PointKey& key : gone) {
-    const Remembered old = previous_.at(key);
-    previous_.erase(key);
-    if (waiting_.erase(key)) continue;
-    tin_.remove(key);
+  for (const KeyedPoint* old : gone) {
+    if (waiting_.erase(old->key)) continue;
+    tin_.remove(old->key);
     ++report.removed;
-    promote_waiting_at(old.xy, report);
+    promote_waiting_at(old->xy, report);
   }
-  for (const KeyedPoint* p : changed) {
-    Remembered& remembered = previous_.at(p->key);
-    const Remembered before = remembered;
-    remembered = {p->xy, p->z, p->row};
-    if (waiting_.erase(p->key)) {
-      place(*p, report);
+  for (const auto& [now, before] : changed) {
+    if (waiting_.erase(now->key)) {
+      place(*now, report);
       continue;
     }
-    if (tin_.move(with_assigned_row(*p))) {
+    if (tin_.move(with_assigned_row(*now))) {
       ++report.moved;
     } else {
       // Its new (x, y) is taken: it leaves the TIN, and may come back by place().
-      tin_.remove(p->key);
+      tin_.remove(now->key);
       ++report.removed;
-      place(*p, report);
+      place(*now, report);
     }
-    if (!(before.xy == p->xy)) promote_waiting_at(before.xy, report);
+    if (!(before->xy == now->xy)) promote_waiting_at(before->xy, report);
   }
-  for (const KeyedPoint* p : appeared) {
-    previous_.emplace(p->key, Remembered{p->xy, p->z, p->row});
-    place(*p, report);
-  }
+  for (const KeyedPoint* p : appeared) place(*p, report);
   tin_.end_batch();
+  current_ = {};
+  current_index_.clear();
+  last_.assign(points.begin(), points.end());
   report.waiting_duplicates = waiting_.size();
   return report;
 }

@@ -492,6 +492,7 @@ InputPoints ReadInput(vtkPointSet* input, const std::string& idName, const std::
   }
   return result;
 }
+
 // What the CoordinateSystem property asks of the geographic frame.
 bool FrameRequestFor(int system, const std::string& zone, tin::io::FrameRequest& request, std::string& problem)
 {

@@ -10,9 +10,11 @@
 // way goes, the first waiting point at that (x, y) takes its place, so that
 // after every sync the TIN is the one a fresh build of the point set gives.
 //
-// A sync costs O(n) to compare (every point is looked at) plus the edits'
-// cost; when the edits outnumber rebuild_fraction * n it rebuilds instead
-// (a batch build is cheaper per point than single edits), which starts the
+// A sync costs O(n) to compare plus the edits' cost: the sets are walked side
+// by side while their keys agree (a set edited in place, or with points
+// appended, is compared without hashing), and only the rest is matched by
+// key. When the edits outnumber rebuild_fraction * n it rebuilds instead (a
+// batch build is cheaper per point than single edits), which starts the
 // history afresh.
 #pragma once
 
@@ -53,8 +55,7 @@ class PointSetSync {
 
   // Forgets the previous point set: the next sync loads from scratch.
   void reset() {
-    previous_.clear();
-    loaded_.clear();
+    last_.clear();
     waiting_.clear();
     synced_ = false;
   }
@@ -82,19 +83,19 @@ class PointSetSync {
   void promote_waiting_at(Point2 xy, SyncReport& report);
   void place(const KeyedPoint& point, SyncReport& report);
   KeyedPoint with_assigned_row(const KeyedPoint& point) const;
+  const KeyedPoint* in_current_set(const PointKey& key);
 
   RowAssigner assign_row_;
   std::function<void()> on_rebuild_;
   EditableTin& tin_;
   double rebuild_fraction_;
   bool synced_ = false;
-  void remember_loaded_set();
-
-  // The last point set, by key. After a build it is kept as the list it came
-  // in (loaded_) and indexed at the next sync, so that a set that is built
-  // and never changed pays for no index.
-  std::unordered_map<PointKey, Remembered, PointKeyHash> previous_;
-  std::vector<KeyedPoint> loaded_;
+  // The last point set, in its order.
+  std::vector<KeyedPoint> last_;
+  // During a sync: the new set, and its key index, built only if a
+  // duplicate needs to know who holds a place.
+  std::span<const KeyedPoint> current_;
+  std::unordered_map<std::string_view, std::size_t> current_index_;
   std::unordered_map<PointKey, Remembered, PointKeyHash> waiting_;  // Its keys that are not in the TIN.
 };
 
