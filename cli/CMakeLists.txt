@@ -8,9 +8,11 @@ add_executable(tin
   replay_command.cpp
   edit_script.cpp
   mesh_export.cpp
+  point_input_options.cpp
   experiments_command.cpp
+  session_command.cpp
 )
-target_link_libraries(tin PRIVATE tin_core tin_io tin_experiments)
+target_link_libraries(tin PRIVATE tin_core tin_io tin_experiments tin_session)
 
 # The Section 5 experiments behind `tin experiments`, a library of their own
 # so that the tests run the same pipeline without the command line.

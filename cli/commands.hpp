@@ -13,5 +13,7 @@ extern const char* const kBuildUsage;
 int experiments_command(const std::vector<std::string>& args);
 int replay_command(const std::vector<std::string>& args);
 extern const char* const kReplayUsage;
+int session_command(const std::vector<std::string>& args);
+extern const char* const kSessionUsage;
 
 }  // namespace tin::cli

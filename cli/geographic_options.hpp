@@ -17,7 +17,6 @@
 #include "json_writer.hpp"
 #include "tin_io/geographic_frame.hpp"
 #include "tin_io/mesh.hpp"
-#include "tin_io/point_reader.hpp"
 #include "tin_io/point_table.hpp"
 
 namespace tin::cli {
@@ -43,10 +42,6 @@ std::set<std::string> with_geographic_flags(std::set<std::string> flags);
 // UsageError for a bad zone, conflicting options, or --output-coordinates
 // normalized without a frame that normalizes.
 GeographicOptions parse_geographic_options(const Arguments& args);
-
-// The points of the current text reader as a PointTable (line numbers as
-// source_line), until every reader delivers one.
-io::PointTable point_table_from_records(const std::vector<io::PointRecord>& records);
 
 // The fitted frame and the points in its working space, or nothing when no
 // frame option was given. Prints the projection and its distortion on stderr.

@@ -14,6 +14,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  build        triangulate a point file into a TIN mesh (.off, .ply, .obj)\n"
     "  replay       apply an edit script (add, remove, undo, redo) and write the TIN\n"
+    "  session      edit a survey site kept in one GeoPackage file (add, remove, move, undo, log, ...)\n"
     "  experiments  rerun the paper's Section 5 experiments and more (report, JSON, figures)\n"
     "run 'tin COMMAND --help' for the options of a command\n";
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "build") return tin::cli::build_command(args);
     if (command == "replay") return tin::cli::replay_command(args);
+    if (command == "session") return tin::cli::session_command(args);
     if (command == "experiments") return tin::cli::experiments_command(args);
     std::fprintf(stderr, "tin: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;

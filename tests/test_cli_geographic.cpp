@@ -21,7 +21,7 @@
 #include "tin/triangulation.hpp"
 #include "tin_io/geographic_frame.hpp"
 #include "tin_io/mesh_reader.hpp"
-#include "tin_io/point_reader.hpp"
+#include "tin_io/point_input.hpp"
 
 namespace {
 
@@ -47,13 +47,6 @@ Outcome run_in(const fs::path& dir, const std::string& executable, const std::st
   const std::string command = executable + " " + arguments + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(command.c_str());
   return {WEXITSTATUS(status), contents_of(out), contents_of(err)};
-}
-
-tin::io::PointTable table_of(const std::vector<tin::io::PointRecord>& records) {
-  tin::io::PointTable table;
-  for (const tin::io::PointRecord& r : records)
-    table.x.push_back(r.x), table.y.push_back(r.y), table.z.push_back(r.z), table.source_line.push_back(r.line);
-  return table;
 }
 
 // The triangle rotated so that its smallest index comes first (orientation kept).
@@ -94,7 +87,7 @@ class GeographicCli : public ::testing::Test {
     EXPECT_NE(r.err.find("max distortion"), std::string::npos) << r.err;
     EXPECT_NE(r.out.find("\"frame\": {\"projection\": "), std::string::npos) << r.out;
 
-    const tin::io::PointTable points = table_of(tin::io::read_points(input));
+    const tin::io::PointTable points = tin::io::read_point_table(input);
     const tin::io::Mesh mesh = tin::io::read_mesh(output);
     ASSERT_EQ(mesh.vertices.size(), points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -175,7 +168,7 @@ TEST_F(GeographicCli, PolarGridIsDelaunayInUpsAndTheTransverseMercator) {
 
 TEST_F(GeographicCli, OutputCoordinatesProjectedAndNormalizedComeFromTheFrame) {
   const fs::path input = generate("lonlat-grid", 400);
-  const tin::io::PointTable points = table_of(tin::io::read_points(input));
+  const tin::io::PointTable points = tin::io::read_point_table(input);
   for (const auto space : {tin::io::CoordinateSpace::projected, tin::io::CoordinateSpace::normalized}) {
     const fs::path output = dir_ / "tin.ply";
     const std::string name(tin::io::coordinate_space_name(space));

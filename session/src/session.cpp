@@ -1,0 +1,800 @@
+#include "tin_session/session.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <functional>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "tin_editing/edit_script.hpp"
+#include "tin_io/errors.hpp"
+#include "tin_session/site_error.hpp"
+
+namespace tin::session {
+
+using editing::EditCommand;
+
+namespace {
+
+Options tin_options() {
+  Options options;
+  // The cold build is one batch in spatial order and the edits are single
+  // insertions near each other: the walk needs no location history, so a
+  // site opens without building a DAG (docs/sessions.md).
+  options.locate = LocateMethod::walk;
+  return options;
+}
+
+void on_update(void* mirror, const Triangulation& tin) { static_cast<editing::MeshMirror*>(mirror)->apply(tin); }
+
+std::array<VertexId, 3> canonical(std::array<VertexId, 3> t) {
+  const auto smallest = std::min_element(t.begin(), t.end(), [](VertexId a, VertexId b) { return a.value() < b.value(); });
+  std::rotate(t.begin(), smallest, t.end());
+  return t;
+}
+
+struct TripleHash {
+  std::size_t operator()(const std::array<VertexId, 3>& t) const {
+    std::uint64_t h = t[0].value();
+    h = h * 0x9E3779B97F4A7C15ull ^ t[1].value();
+    h = h * 0x9E3779B97F4A7C15ull ^ t[2].value();
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+bool valid_id(const std::string& id) {
+  if (id.empty()) return false;
+  for (char c : id)
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f' || c == '#') return false;
+  return true;
+}
+
+SiteError bad_edit(const std::string& message) { return SiteError(SiteError::Kind::bad_edit, message); }
+
+std::string number_text(double value) {
+  char text[32];
+  const auto [end, error] = std::to_chars(text, text + sizeof text, value);
+  (void)error;
+  return std::string(text, end);
+}
+
+// The numbered ids of a table without ids: first, first + 1, ...
+std::vector<std::string> numbered_ids(std::size_t count, std::uint64_t first) {
+  std::vector<std::string> ids(count);
+  for (std::size_t i = 0; i < count; ++i) ids[i] = std::to_string(first + i);
+  return ids;
+}
+
+}  // namespace
+
+// The TIN of the version the site had when it was read, and what the site
+// stores per vertex (by the TIN's vertex handle, kept after removal).
+struct Session::Memory {
+  io::CoordinateFrame frame;
+  editing::EditableTin tin{tin_options()};
+  editing::MeshMirror mirror;
+  std::vector<PointState> state_of_vertex;
+  std::vector<std::int64_t> fid_of_vertex;
+  std::uint64_t generation = 0;
+  bool at_current = true;  // False after a look at another version.
+
+  void grow() {
+    const std::size_t slots = tin.triangulation().vertex_slot_count();
+    if (state_of_vertex.size() < slots) state_of_vertex.resize(slots), fid_of_vertex.resize(slots, 0);
+  }
+  std::optional<PointState> state_of(const std::string& id) const {
+    const VertexId v = tin.vertex_of(id);
+    if (v.is_none()) return std::nullopt;
+    return state_of_vertex[v.value()];
+  }
+};
+
+// One changing (or, when !write, looking) call: the edit commands in the
+// TIN's working coordinates, made inside the transaction by `build`.
+struct Session::Edit {
+  std::string kind;  // The history's kind; empty for undo, redo and restore.
+  std::string command;
+  std::optional<std::uint64_t> target;        // disable, enable
+  std::optional<std::uint64_t> moves_to;      // undo, redo, restore
+  std::string source;                         // Names the lines in messages (a script, a point file).
+  bool write = true;
+  std::function<void(Session&, Edit&, const SiteState&)> build;
+
+  std::vector<EditCommand> commands;
+  std::vector<PointState> pending;           // The point each add or move makes, by pending_of_command.
+  std::vector<std::uint32_t> pending_of_command;
+  // Looking only: the triangles the first `uncounted` commands change are
+  // not counted (diff takes the TIN to its first version with them).
+  std::size_t uncounted = 0;
+
+  // A command that gives `id` the state `target` (absent: remove it).
+  void set_point(const std::string& id, bool exists, const std::optional<PointState>& target, std::size_t line,
+                 std::string text) {
+    EditCommand c;
+    c.id = id;
+    c.line = line;
+    c.text = std::move(text);
+    if (!target) {
+      c.kind = EditCommand::Kind::remove;
+    } else {
+      c.kind = exists ? EditCommand::Kind::move : EditCommand::Kind::add;
+      c.x = target->work_x, c.y = target->work_y, c.z = target->z;
+    }
+    pending_of_command.push_back(static_cast<std::uint32_t>(pending.size()));
+    if (target) pending.push_back(*target);
+    commands.push_back(std::move(c));
+  }
+};
+
+namespace {
+
+// What an edit changed, net: the points (with their fids before) and the
+// triangles (as vertex triples).
+struct TouchedPoint {
+  std::string id;
+  std::optional<PointState> before, after;
+  std::int64_t before_fid = 0;
+  VertexId after_vertex;
+};
+
+}  // namespace
+
+Session::Session(const std::filesystem::path& path, bool wait_for_lock) : path_(path), site_(path, wait_for_lock) {}
+Session::~Session() = default;
+
+void Session::load() {
+  memory_.reset();
+  auto memory = std::make_unique<Memory>();
+  memory->frame = io::CoordinateFrame::from_text(site_.frame_text(), site_.name() + " (tin_frame)");
+  std::vector<editing::KeyedPoint> keyed;
+  std::vector<PointState> states;
+  std::vector<std::int64_t> fids;
+  const std::size_t count = site_.point_count();
+  keyed.reserve(count), states.reserve(count), fids.reserve(count);
+  site_.read_points([&](std::int64_t fid, const std::string& id, const PointState& p) {
+    keyed.push_back({id, {p.work_x, p.work_y}, p.z, keyed.size()});
+    states.push_back(p);
+    fids.push_back(fid);
+  });
+  const std::vector<std::size_t> repeated = memory->tin.load(keyed);
+  if (!repeated.empty())
+    throw SiteError(SiteError::Kind::bad_file, site_.name() + ": the file is corrupt (point '" +
+                                                   keyed[repeated[0]].key + "' repeats another point's x and y)");
+  memory->grow();
+  const Triangulation& t = memory->tin.triangulation();
+  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+    if (t.is_live(VertexId(v)) && !Triangulation::is_frame(VertexId(v))) {
+      const std::uint64_t i = memory->tin.row_of(VertexId(v));
+      memory->state_of_vertex[v] = std::move(states[i]);
+      memory->fid_of_vertex[v] = fids[i];
+    }
+  memory->mirror.rebuild(t);
+  memory->mirror.set_recording(true);
+  memory->tin.set_update_observer(on_update, &memory->mirror);
+  memory->generation = site_.state().generation;
+  memory_ = std::move(memory);
+}
+
+void Session::ensure_loaded() {
+  if (!memory_ || !memory_->at_current || memory_->generation != site_.state().generation) load();
+}
+
+// The commands that take the TIN from the current version to `target`
+// along the line of versions: the stored point changes, backwards or forwards.
+void Session::move_to(std::uint64_t target, Edit& edit) {
+  const std::uint64_t current = site_.state().current;
+  auto exists = [&](const std::optional<PointState>& state) { return state.has_value(); };
+  for (std::uint64_t v = current; v > target; --v) {
+    const std::vector<PointChange> changes = site_.changes_of(v);
+    for (auto it = changes.rbegin(); it != changes.rend(); ++it)
+      edit.set_point(it->id, exists(it->after), it->before, v, "undo of version " + std::to_string(v));
+  }
+  for (std::uint64_t v = current + 1; v <= target; ++v)
+    for (const PointChange& change : site_.changes_of(v))
+      edit.set_point(change.id, exists(change.before), change.after, v, "redo of version " + std::to_string(v));
+}
+
+EditSummary Session::run_edit(Edit& edit) {
+  if (edit.write)
+    site_.begin_edit();
+  else
+    site_.begin_read();
+  try {
+    ensure_loaded();
+    SiteState state = site_.state();
+    edit.build(*this, edit, state);
+    Memory& m = *memory_;
+
+    // The points the commands touch, as they are before.
+    std::vector<TouchedPoint> touched;
+    std::unordered_map<std::string, std::size_t> touched_index;
+    for (const EditCommand& c : edit.commands)
+      if (touched_index.emplace(c.id, touched.size()).second) {
+        TouchedPoint t;
+        t.id = c.id;
+        const VertexId v = m.tin.vertex_of(c.id);
+        if (!v.is_none()) t.before = m.state_of_vertex[v.value()], t.before_fid = m.fid_of_vertex[v.value()];
+        touched.push_back(std::move(t));
+      }
+    const std::size_t first_new_vertex = m.tin.triangulation().vertex_slot_count();
+    m.mirror.take_changes();
+    try {
+      auto apply_part = [&](std::size_t begin, std::size_t end) {
+        const std::vector<EditCommand> part(edit.commands.begin() + begin, edit.commands.begin() + end);
+        editing::apply_edit_script(m.tin, part, [&](const EditCommand& c) {
+          return std::uint64_t(edit.pending_of_command[begin + static_cast<std::size_t>(&c - part.data())]);
+        });
+      };
+      if (edit.uncounted == 0) {
+        editing::apply_edit_script(m.tin, edit.commands, [&](const EditCommand& c) {
+          return std::uint64_t(edit.pending_of_command[static_cast<std::size_t>(&c - edit.commands.data())]);
+        });
+      } else {
+        apply_part(0, edit.uncounted);
+        m.mirror.take_changes();
+        apply_part(edit.uncounted, edit.commands.size());
+      }
+    } catch (const editing::EditScriptError& e) {
+      const std::string where = edit.source.empty() ? site_.name() : edit.source + ":" + std::to_string(e.line);
+      throw bad_edit(where + ": " + e.reason);
+    }
+    m.grow();
+
+    // The points after, and their rows.
+    EditSummary summary;
+    std::vector<PointChange> changes;
+    for (TouchedPoint& t : touched) {
+      t.after_vertex = m.tin.vertex_of(t.id);
+      if (!t.after_vertex.is_none()) {
+        const std::uint32_t v = t.after_vertex.value();
+        if (v >= first_new_vertex) m.state_of_vertex[v] = edit.pending[m.tin.row_of(t.after_vertex)];
+        t.after = m.state_of_vertex[v];
+      }
+      if (t.before == t.after) {
+        if (t.after) m.fid_of_vertex[t.after_vertex.value()] = t.before_fid;
+        continue;
+      }
+      if (!t.before) {
+        ++summary.added;
+        m.fid_of_vertex[t.after_vertex.value()] = edit.write ? site_.insert_point(t.id, *t.after) : 0;
+      } else if (!t.after) {
+        ++summary.removed;
+        if (edit.write) site_.delete_point(t.before_fid);
+      } else {
+        ++summary.moved;
+        m.fid_of_vertex[t.after_vertex.value()] = t.before_fid;
+        if (edit.write) site_.update_point(t.before_fid, *t.after);
+      }
+      changes.push_back({t.id, t.before, t.after});
+    }
+
+    // The triangles, net: made and destroyed again within the edit cancel.
+    const editing::MeshMirror::Changes triangles = m.mirror.take_changes();
+    std::unordered_map<std::array<VertexId, 3>, int, TripleHash> net;
+    for (const auto& t : triangles.removed) --net[canonical(t)];
+    for (const auto& t : triangles.added) ++net[canonical(t)];
+    auto fids_of = [&](const std::array<VertexId, 3>& t) {
+      std::array<std::int64_t, 3> f{m.fid_of_vertex[t[0].value()], m.fid_of_vertex[t[1].value()],
+                                    m.fid_of_vertex[t[2].value()]};
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+      return f;
+    };
+    for (const auto& [t, count] : net)
+      if (count < 0) {
+        ++summary.triangles_removed;
+        if (edit.write) site_.delete_triangle(fids_of(t));
+      }
+    for (const auto& [t, count] : net)
+      if (count > 0) {
+        ++summary.triangles_added;
+        if (!edit.write) continue;
+        std::array<Point3, 3> corners;
+        std::array<std::int64_t, 3> fids;
+        // Rotate the corners with their fids so that the smallest fid leads.
+        int lead = 0;
+        for (int k = 1; k < 3; ++k)
+          if (m.fid_of_vertex[t[k].value()] < m.fid_of_vertex[t[lead].value()]) lead = k;
+        for (int k = 0; k < 3; ++k) {
+          const VertexId v = t[(lead + k) % 3];
+          const PointState& p = m.state_of_vertex[v.value()];
+          corners[k] = {p.x, p.y, p.z};
+          fids[k] = m.fid_of_vertex[v.value()];
+        }
+        site_.insert_triangle(fids, corners);
+      }
+
+    if (!edit.write) {
+      site_.rollback();
+      m.at_current = false;
+      return summary;
+    }
+    if (!edit.kind.empty()) {
+      if (state.current < state.newest) site_.delete_versions_after(state.current);
+      VersionRecord record;
+      record.version = state.current + 1;
+      record.time = utc_now();
+      record.command = edit.command;
+      record.kind = edit.kind;
+      record.target = edit.target;
+      record.added = summary.added, record.removed = summary.removed, record.moved = summary.moved;
+      site_.append_version(record, changes);
+      state.current = state.newest = record.version;
+    } else {
+      state.current = *edit.moves_to;
+    }
+    ++state.generation;
+    site_.set_state(state);
+    site_.touch_contents();
+    site_.commit();
+    m.generation = state.generation;
+    summary.version = state.current;
+    return summary;
+  } catch (const io::ParseError& e) {
+    site_.rollback();
+    memory_.reset();
+    throw bad_edit(e.what());
+  } catch (...) {
+    site_.rollback();
+    memory_.reset();  // The TIN may hold part of the edit: read the site again next time.
+    throw;
+  }
+}
+
+// --- Creating ----------------------------------------------------------------
+
+EditSummary Session::create(const std::filesystem::path& path, const CreateRequest& request) {
+  if (std::filesystem::exists(path))
+    throw SiteError(SiteError::Kind::bad_file, path.string() + ": the site exists already");
+  const io::PointTable empty;
+  const io::PointTable& points = request.points ? *request.points : empty;
+  if (request.frame && points.empty())
+    throw bad_edit(path.string() + ": a coordinate frame (--lonlat, --utm, --local) is fitted to points: give --from POINTS");
+  io::CoordinateFrame frame;
+  io::FrameCoordinates working;
+  if (request.frame) {
+    io::FittedFrame fitted = io::CoordinateFrame::fit(*request.frame, points, request.points_name);
+    frame = fitted.frame;
+    working = std::move(fitted.working);
+  } else {
+    working.x = points.x, working.y = points.y, working.z = points.z;
+  }
+  SiteCrs crs;
+  if (frame.geographic()) {
+    crs.srs_id = 4326;
+  } else if (!points.crs_wkt.empty()) {
+    crs.srs_id = 100000;
+    crs.name = "the survey's CRS";
+    crs.wkt = points.crs_wkt;
+  }
+  const std::vector<std::string> ids = points.has_ids() ? points.id : numbered_ids(points.size(), 1);
+  EditSummary summary;
+  {
+    std::unordered_map<std::string, std::size_t> first_of_id;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const std::string where = request.points_name + ":" + std::to_string(points.source_line[i]);
+      if (!valid_id(ids[i])) throw bad_edit(where + ": id '" + ids[i] + "' is not a valid point id (empty, or with a blank or '#')");
+      const auto [it, fresh] = first_of_id.emplace(ids[i], i);
+      if (!fresh)
+        throw bad_edit(where + ": id '" + ids[i] + "' is given twice (first at line " +
+                       std::to_string(points.source_line[it->second]) + ")");
+    }
+  }
+  // Written beside the target and renamed when complete: a failed or killed
+  // create leaves no half-made site.
+  const std::filesystem::path temporary = path.string() + ".creating";
+  std::filesystem::remove(temporary);
+  try {
+    Site::create(temporary, crs, frame.to_text());
+    {
+      Site site(temporary);
+      site.begin_edit();
+      // Points with the (x, y) of an earlier one are left out (keep-first).
+      struct Bits {
+        std::size_t operator()(const std::pair<double, double>& p) const {
+          return std::hash<double>()(p.first) * 31 + std::hash<double>()(p.second);
+        }
+      };
+      std::unordered_map<std::pair<double, double>, std::size_t, Bits> first_at;
+      first_at.reserve(points.size());
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [it, fresh] = first_at.emplace(std::pair(working.x[i], working.y[i]), i);
+        if (!fresh) {
+          summary.warnings.push_back(request.points_name + ":" + std::to_string(points.source_line[i]) + ": point '" +
+                                     ids[i] + "' has the x and y of point '" + ids[it->second] + "' (line " +
+                                     std::to_string(points.source_line[it->second]) + "): left out");
+          continue;
+        }
+        site.insert_point(ids[i], {points.x[i], points.y[i], points.z[i], working.x[i], working.y[i],
+                                   points.has_descriptions() ? points.description[i] : std::string()});
+      }
+      summary.added = points.size() - summary.warnings.size();
+      VersionRecord record;
+      record.version = 0;
+      record.time = utc_now();
+      record.command = request.command;
+      record.kind = "create";
+      record.added = summary.added;
+      site.append_version(record, {});
+      site.commit();
+    }
+    {
+      // The triangles: the TIN as a fresh session builds it.
+      Session session(temporary);
+      session.site_.begin_edit();
+      session.load();
+      const Memory& m = *session.memory_;
+      for (const auto& cell : m.mirror.cells()) {
+        int lead = 0;
+        for (int k = 1; k < 3; ++k)
+          if (m.fid_of_vertex[cell[k].value()] < m.fid_of_vertex[cell[lead].value()]) lead = k;
+        std::array<Point3, 3> corners;
+        std::array<std::int64_t, 3> fids;
+        for (int k = 0; k < 3; ++k) {
+          const VertexId v = cell[(lead + k) % 3];
+          const PointState& p = m.state_of_vertex[v.value()];
+          corners[k] = {p.x, p.y, p.z};
+          fids[k] = m.fid_of_vertex[v.value()];
+        }
+        session.site_.insert_triangle(fids, corners);
+      }
+      summary.triangles_added = m.mirror.size();
+      session.site_.set_state({0, 0, 1});
+      session.site_.commit();
+    }
+    std::filesystem::rename(temporary, path);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    std::filesystem::remove(temporary.string() + "-wal", ignored);
+    std::filesystem::remove(temporary.string() + "-shm", ignored);
+    throw;
+  }
+  return summary;
+}
+
+// --- Edits -------------------------------------------------------------------
+
+namespace {
+
+PointState state_in_frame(const io::CoordinateFrame& frame, double x, double y, double z, std::string description,
+                          const std::string& source, std::uint64_t line) {
+  const io::FramePoint w = frame.forward({x, y, z}, frame.working_space(), {source, line});
+  return {x, y, z, w.x, w.y, std::move(description)};
+}
+
+std::string point_text(const char* verb, const SurveyPoint& p) {
+  return std::string(verb) + " " + p.id + " " + number_text(p.x) + " " + number_text(p.y) + " " + number_text(p.z);
+}
+
+}  // namespace
+
+EditSummary Session::add(const SurveyPoint& point, const std::string& command) {
+  Edit edit;
+  edit.kind = "add";
+  edit.command = command;
+  edit.build = [&](Session& s, Edit& e, const SiteState&) {
+    if (!valid_id(point.id))
+      throw bad_edit(s.site_.name() + ": id '" + point.id + "' is not a valid point id (empty, or with a blank or '#')");
+    if (s.memory_->state_of(point.id)) throw bad_edit(s.site_.name() + ": id '" + point.id + "' is in the site already");
+    e.set_point(point.id, false,
+                state_in_frame(s.memory_->frame, point.x, point.y, point.z, point.description.value_or(""),
+                               s.site_.name(), 0),
+                1, point_text("add", point));
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::remove(const std::string& id, const std::string& command) {
+  Edit edit;
+  edit.kind = "remove";
+  edit.command = command;
+  edit.build = [&](Session& s, Edit& e, const SiteState&) {
+    if (!s.memory_->state_of(id)) throw bad_edit(s.site_.name() + ": unknown id '" + id + "'");
+    e.set_point(id, true, std::nullopt, 1, "remove " + id);
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::move(const SurveyPoint& point, const std::string& command) {
+  Edit edit;
+  edit.kind = "move";
+  edit.command = command;
+  edit.build = [&](Session& s, Edit& e, const SiteState&) {
+    const std::optional<PointState> old = s.memory_->state_of(point.id);
+    if (!old) throw bad_edit(s.site_.name() + ": unknown id '" + point.id + "'");
+    e.set_point(point.id, true,
+                state_in_frame(s.memory_->frame, point.x, point.y, point.z,
+                               point.description.value_or(old->description), s.site_.name(), 0),
+                1, point_text("move", point));
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::apply(std::string_view script, const std::string& script_name, const std::string& command) {
+  std::vector<EditCommand> parsed;
+  try {
+    parsed = editing::parse_edit_script(script);
+  } catch (const editing::EditScriptError& e) {
+    throw bad_edit(script_name + ":" + std::to_string(e.line) + ": " + e.reason);
+  }
+  Edit edit;
+  edit.kind = "apply";
+  edit.command = command;
+  edit.source = script_name;
+  edit.build = [&](Session& s, Edit& e, const SiteState&) {
+    e.commands = parsed;
+    e.pending_of_command.assign(parsed.size(), 0);
+    for (std::size_t k = 0; k < parsed.size(); ++k) {
+      EditCommand& c = e.commands[k];
+      if (c.kind != EditCommand::Kind::add && c.kind != EditCommand::Kind::move) continue;
+      if (!valid_id(c.id))
+        throw bad_edit(script_name + ":" + std::to_string(c.line) + ": id '" + c.id + "' is not a valid point id");
+      // A moved point keeps the description it had before the script.
+      const std::optional<PointState> old = s.memory_->state_of(c.id);
+      const PointState p = state_in_frame(s.memory_->frame, c.x, c.y, c.z, old ? old->description : "", script_name, c.line);
+      c.x = p.work_x, c.y = p.work_y;
+      e.pending_of_command[k] = static_cast<std::uint32_t>(e.pending.size());
+      e.pending.push_back(p);
+    }
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::import(const io::PointTable& points, const std::string& points_name, bool update,
+                            const std::string& command) {
+  Edit edit;
+  edit.kind = "import";
+  edit.command = command;
+  edit.source = points_name;
+  edit.build = [&](Session& s, Edit& e, const SiteState&) {
+    std::vector<std::string> ids;
+    if (points.has_ids()) {
+      ids = points.id;
+    } else {
+      // Numbered after the largest numeric id of the site.
+      std::uint64_t largest = 0;
+      for (const auto& [id, state] : s.points()) {
+        std::uint64_t n = 0;
+        const auto [end, error] = std::from_chars(id.data(), id.data() + id.size(), n);
+        if (error == std::errc() && end == id.data() + id.size()) largest = std::max(largest, n);
+      }
+      ids = numbered_ids(points.size(), largest + 1);
+    }
+    std::unordered_map<std::string, std::size_t> first_of_id;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::string where = points_name + ":" + std::to_string(points.source_line[i]);
+      if (!valid_id(ids[i])) throw bad_edit(where + ": id '" + ids[i] + "' is not a valid point id (empty, or with a blank or '#')");
+      const auto [it, fresh] = first_of_id.emplace(ids[i], i);
+      if (!fresh)
+        throw bad_edit(where + ": id '" + ids[i] + "' is given twice (first at line " +
+                       std::to_string(points.source_line[it->second]) + ")");
+      const std::optional<PointState> old = s.memory_->state_of(ids[i]);
+      if (old && !update) throw bad_edit(where + ": id '" + ids[i] + "' is in the site already (use --update to move it)");
+      std::string description = points.has_descriptions() ? points.description[i] : old ? old->description : "";
+      const PointState p =
+          state_in_frame(s.memory_->frame, points.x[i], points.y[i], points.z[i], std::move(description), points_name,
+                         points.source_line[i]);
+      e.set_point(ids[i], old.has_value(), p, points.source_line[i],
+                  ids[i] + " " + number_text(points.x[i]) + " " + number_text(points.y[i]) + " " +
+                      number_text(points.z[i]));
+    }
+  };
+  return run_edit(edit);
+}
+
+namespace {
+
+// Whether `version` is switched off at `current`: the last switch of it at
+// or before `current` is a disable.
+bool is_disabled(const std::vector<VersionRecord>& versions, std::uint64_t version, std::uint64_t current) {
+  bool disabled = false;
+  for (const VersionRecord& r : versions)
+    if (r.version <= current && r.target == version) disabled = r.kind == "disable";
+  return disabled;
+}
+
+}  // namespace
+
+EditSummary Session::disable(std::uint64_t version, const std::string& command) {
+  Edit edit;
+  edit.kind = "disable";
+  edit.command = command;
+  edit.target = version;
+  edit.build = [&](Session& s, Edit& e, const SiteState& state) {
+    if (version == 0 || version > state.current)
+      throw bad_edit(s.site_.name() + ": no version " + std::to_string(version) + " to disable (versions 1 to " +
+                     std::to_string(state.current) + ")");
+    if (is_disabled(s.site_.versions(), version, state.current))
+      throw bad_edit(s.site_.name() + ": version " + std::to_string(version) + " is disabled already");
+    const std::vector<PointChange> changes = s.site_.changes_of(version);
+    for (auto it = changes.rbegin(); it != changes.rend(); ++it) {
+      if (s.memory_->state_of(it->id) != it->after)
+        throw bad_edit(s.site_.name() + ": cannot disable version " + std::to_string(version) + ": point '" + it->id +
+                       "' was changed by a later version");
+      e.set_point(it->id, it->after.has_value(), it->before, version, "disable of version " + std::to_string(version));
+    }
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::enable(std::uint64_t version, const std::string& command) {
+  Edit edit;
+  edit.kind = "enable";
+  edit.command = command;
+  edit.target = version;
+  edit.build = [&](Session& s, Edit& e, const SiteState& state) {
+    if (version == 0 || version > state.current || !is_disabled(s.site_.versions(), version, state.current))
+      throw bad_edit(s.site_.name() + ": version " + std::to_string(version) + " is not disabled");
+    for (const PointChange& change : s.site_.changes_of(version)) {
+      if (s.memory_->state_of(change.id) != change.before)
+        throw bad_edit(s.site_.name() + ": cannot enable version " + std::to_string(version) + ": point '" +
+                       change.id + "' was changed by a later version");
+      e.set_point(change.id, change.before.has_value(), change.after, version,
+                  "enable of version " + std::to_string(version));
+    }
+  };
+  return run_edit(edit);
+}
+
+// --- Versions ----------------------------------------------------------------
+
+EditSummary Session::undo(std::uint64_t steps) {
+  Edit edit;
+  edit.build = [&](Session& s, Edit& e, const SiteState& state) {
+    if (steps > state.current)
+      throw bad_edit(s.site_.name() + ": cannot undo " + std::to_string(steps) + " versions, only " +
+                     std::to_string(state.current) + " to undo");
+    e.moves_to = state.current - steps;
+    s.move_to(*e.moves_to, e);
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::redo(std::uint64_t steps) {
+  Edit edit;
+  edit.build = [&](Session& s, Edit& e, const SiteState& state) {
+    if (steps > state.newest - state.current)
+      throw bad_edit(s.site_.name() + ": cannot redo " + std::to_string(steps) + " versions, only " +
+                     std::to_string(state.newest - state.current) + " to redo");
+    e.moves_to = state.current + steps;
+    s.move_to(*e.moves_to, e);
+  };
+  return run_edit(edit);
+}
+
+EditSummary Session::restore(std::uint64_t version) {
+  Edit edit;
+  edit.build = [&](Session& s, Edit& e, const SiteState& state) {
+    if (version > state.newest)
+      throw bad_edit(s.site_.name() + ": no version " + std::to_string(version) + " (versions 0 to " +
+                     std::to_string(state.newest) + ")");
+    e.moves_to = version;
+    s.move_to(version, e);
+  };
+  return run_edit(edit);
+}
+
+// --- Looking -----------------------------------------------------------------
+
+std::vector<VersionRecord> Session::log() {
+  site_.begin_read();
+  std::vector<VersionRecord> versions;
+  try {
+    versions = site_.versions();
+  } catch (...) {
+    site_.rollback();
+    throw;
+  }
+  site_.rollback();
+  return versions;
+}
+
+SiteState Session::state() {
+  site_.begin_read();
+  const SiteState state = site_.state();
+  site_.rollback();
+  return state;
+}
+
+VersionDiff Session::diff(std::uint64_t from, std::uint64_t to) {
+  // The points: the stored changes between the two versions composed, going
+  // up from the lower: an id's first `before` is its state there, its last
+  // `after` its state at the higher.
+  std::map<std::string, std::pair<std::optional<PointState>, std::optional<PointState>>> net;
+  Edit edit;
+  edit.write = false;
+  edit.build = [&](Session& s, Edit& e, const SiteState& state) {
+    for (std::uint64_t v : {from, to})
+      if (v > state.newest)
+        throw bad_edit(s.site_.name() + ": no version " + std::to_string(v) + " (versions 0 to " +
+                       std::to_string(state.newest) + ")");
+    for (std::uint64_t v = std::min(from, to) + 1; v <= std::max(from, to); ++v)
+      for (const PointChange& c : s.site_.changes_of(v)) {
+        auto [it, fresh] = net.try_emplace(c.id, c.before, c.after);
+        if (!fresh) it->second.second = c.after;
+      }
+    // The triangles: the TIN taken to `from` uncounted, then on to `to`.
+    s.move_to(from, e);
+    e.uncounted = e.commands.size();
+    const bool forward = from <= to;
+    for (std::uint64_t v = from; v != to; forward ? ++v : --v) {
+      const std::uint64_t version = forward ? v + 1 : v;
+      std::vector<PointChange> changes = s.site_.changes_of(version);
+      if (!forward) std::reverse(changes.begin(), changes.end());
+      for (const PointChange& c : changes)
+        e.set_point(c.id, (forward ? c.before : c.after).has_value(), forward ? c.after : c.before, version,
+                    "version " + std::to_string(version));
+    }
+  };
+  const EditSummary counted = run_edit(edit);
+  VersionDiff diff;
+  diff.triangles_removed = counted.triangles_removed;
+  diff.triangles_added = counted.triangles_added;
+  for (const auto& [id, states] : net) {
+    const auto& old_state = from <= to ? states.first : states.second;
+    const auto& new_state = from <= to ? states.second : states.first;
+    if (old_state == new_state) continue;
+    (!old_state ? diff.added : !new_state ? diff.removed : diff.moved).push_back(id);
+  }
+  return diff;
+}
+
+io::Mesh Session::mesh(std::optional<std::uint64_t> version) {
+  Edit there;
+  there.write = false;
+  there.build = [&](Session& s, Edit& e, const SiteState& state) {
+    const std::uint64_t target = version.value_or(state.current);
+    if (target > state.newest)
+      throw bad_edit(s.site_.name() + ": no version " + std::to_string(target) + " (versions 0 to " +
+                     std::to_string(state.newest) + ")");
+    s.move_to(target, e);
+  };
+  run_edit(there);
+  const Memory& m = *memory_;
+  const Triangulation& t = m.tin.triangulation();
+  std::vector<VertexId> live;
+  live.reserve(t.vertex_count());
+  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+    if (t.is_live(VertexId(v)) && !Triangulation::is_frame(VertexId(v))) live.push_back(VertexId(v));
+  std::sort(live.begin(), live.end(), [&](VertexId a, VertexId b) { return m.tin.key_of(a) < m.tin.key_of(b); });
+  io::Mesh mesh;
+  std::vector<std::uint32_t> index(t.vertex_slot_count(), 0);
+  mesh.vertices.reserve(live.size());
+  for (VertexId v : live) {
+    index[v.value()] = static_cast<std::uint32_t>(mesh.vertices.size());
+    const PointState& p = m.state_of_vertex[v.value()];
+    mesh.vertices.push_back({p.x, p.y, p.z});
+  }
+  mesh.triangles.reserve(m.mirror.size());
+  for (const auto& cell : m.mirror.cells())
+    mesh.triangles.push_back({index[cell[0].value()], index[cell[1].value()], index[cell[2].value()]});
+  return mesh;
+}
+
+SiteInfo Session::info() {
+  site_.begin_read();
+  SiteInfo info;
+  try {
+    const SiteState state = site_.state();
+    info.current = state.current, info.newest = state.newest;
+    info.points = site_.point_count();
+    info.triangles = site_.triangle_count();
+    info.frame = io::CoordinateFrame::from_text(site_.frame_text(), site_.name() + " (tin_frame)").description();
+    info.crs = site_.crs();
+  } catch (...) {
+    site_.rollback();
+    throw;
+  }
+  site_.rollback();
+  return info;
+}
+
+std::vector<std::pair<std::string, PointState>> Session::points() {
+  std::vector<std::pair<std::string, PointState>> out;
+  site_.read_points([&](std::int64_t, const std::string& id, const PointState& p) { out.emplace_back(id, p); });
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return out;
+}
+
+}  // namespace tin::session
