@@ -1,0 +1,417 @@
+// Survey sessions through the library: long random runs whose every step is
+// checked against a fresh build of the model's points (the stored triangles
+// layer, not only the TIN in memory), sessions reopened as another process
+// would, edits that fail leaving the site as it was, the files that must be
+// refused, the write lock, and the GeoPackage geometry blobs.
+#include <gtest/gtest.h>
+
+#include <sqlite3.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+
+#include "tin/triangulation.hpp"
+#include "tin_session/geopackage_geometry.hpp"
+#include "tin_session/session.hpp"
+#include "tin_session/site_error.hpp"
+
+namespace tin::session {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ModelPoint {
+  double x, y, z;
+  friend bool operator==(const ModelPoint&, const ModelPoint&) = default;
+};
+using Model = std::map<std::string, ModelPoint>;
+using CoordinateTriangle = std::array<std::pair<double, double>, 3>;
+
+CoordinateTriangle canonical(CoordinateTriangle t) {
+  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  return t;
+}
+
+std::set<CoordinateTriangle> fresh_triangles(const Model& model) {
+  std::vector<Point2> xy;
+  for (const auto& [id, p] : model) xy.push_back({p.x, p.y});
+  Triangulation fresh({.locate = LocateMethod::walk});
+  fresh.insert_batch(xy);
+  std::set<CoordinateTriangle> out;
+  for (const auto& t : fresh.finite_triangles()) {
+    CoordinateTriangle c;
+    for (int k = 0; k < 3; ++k) c[k] = {fresh.point(t[k]).x, fresh.point(t[k]).y};
+    out.insert(canonical(c));
+  }
+  return out;
+}
+
+// The site's layers as stored, read with SQLite directly.
+struct Stored {
+  Model points;
+  std::set<CoordinateTriangle> triangles;
+  std::size_t triangle_rows = 0;
+};
+
+Stored read_stored(const fs::path& path) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  Stored stored;
+  std::map<std::int64_t, std::pair<double, double>> xy_of_fid;
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, "SELECT fid, point_id, geom, elevation FROM points", -1, &s, nullptr);
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 2));
+    const std::optional<Point3> p = read_point_blob({blob, static_cast<std::size_t>(sqlite3_column_bytes(s, 2))});
+    EXPECT_TRUE(p.has_value());
+    EXPECT_EQ(p->z, sqlite3_column_double(s, 3));
+    stored.points[reinterpret_cast<const char*>(sqlite3_column_text(s, 1))] = {p->x, p->y, p->z};
+    xy_of_fid[sqlite3_column_int64(s, 0)] = {p->x, p->y};
+  }
+  sqlite3_finalize(s);
+  sqlite3_prepare_v2(db, "SELECT a, b, c FROM triangles", -1, &s, nullptr);
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    CoordinateTriangle t;
+    for (int k = 0; k < 3; ++k) {
+      const auto it = xy_of_fid.find(sqlite3_column_int64(s, k));
+      EXPECT_NE(it, xy_of_fid.end()) << "a triangle names a point that is not there";
+      if (it != xy_of_fid.end()) t[k] = it->second;
+    }
+    stored.triangles.insert(canonical(t));
+    ++stored.triangle_rows;
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return stored;
+}
+
+void expect_site_holds(const fs::path& path, const Model& model, const std::string& step) {
+  const Stored stored = read_stored(path);
+  ASSERT_EQ(stored.points, model) << step;
+  const std::set<CoordinateTriangle> fresh = fresh_triangles(model);
+  EXPECT_EQ(stored.triangle_rows, stored.triangles.size()) << step << ": a triangle stored twice";
+  ASSERT_EQ(stored.triangles, fresh) << step;
+}
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("tin_session_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+io::PointTable table_of(const Model& model) {
+  io::PointTable t;
+  std::uint64_t line = 0;
+  for (const auto& [id, p] : model) {
+    t.x.push_back(p.x), t.y.push_back(p.y), t.z.push_back(p.z);
+    t.id.push_back(id);
+    t.source_line.push_back(++line);
+  }
+  return t;
+}
+
+TEST(Session, RandomEditsUndoRedoRestoreAndReopenMatchFreshBuilds) {
+  TempDir dir("random");
+  const fs::path site = dir.path / "site.gpkg";
+  std::mt19937_64 random(7);
+  // A small lattice: cocircular and collinear points everywhere.
+  std::uniform_int_distribution<int> coordinate(0, 14);
+  auto free_point = [&](const Model& m) {
+    for (;;) {
+      const ModelPoint p{double(coordinate(random)), double(coordinate(random)), double(coordinate(random))};
+      bool taken = false;
+      for (const auto& [id, q] : m) taken |= q.x == p.x && q.y == p.y;
+      if (!taken) return p;
+    }
+  };
+  Model model;
+  for (int i = 0; i < 30; ++i) model["S" + std::to_string(i)] = free_point(model);
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  std::vector<Model> versions{model};  // The line of versions.
+  std::size_t current = 0;
+  int next_id = 0;
+  auto session = std::make_unique<Session>(site);
+  for (int step = 0; step < 160; ++step) {
+    if (step % 23 == 0) session = std::make_unique<Session>(site);  // As a new process opens it.
+    const int what = std::uniform_int_distribution<int>(0, 9)(random);
+    Model next = versions[current];
+    std::string label;
+    bool edit = true;
+    if (what <= 2 || next.size() < 5) {
+      const std::string id = "N" + std::to_string(next_id++);
+      const ModelPoint p = free_point(next);
+      session->add({id, p.x, p.y, p.z, std::nullopt}, "add");
+      next[id] = p;
+      label = "add " + id;
+    } else if (what <= 4) {
+      auto it = next.begin();
+      std::advance(it, std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(random));
+      session->remove(it->first, "remove");
+      label = "remove " + it->first;
+      next.erase(it);
+    } else if (what == 5) {
+      auto it = next.begin();
+      std::advance(it, std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(random));
+      const ModelPoint p = random() % 2 ? free_point(next) : ModelPoint{it->second.x, it->second.y, it->second.z + 1};
+      session->move({it->first, p.x, p.y, p.z, std::nullopt}, "move");
+      it->second = p;
+      label = "move " + it->first;
+    } else if (what == 6) {
+      // A script: several edits and an undo inside it, one version.
+      const std::string a = "N" + std::to_string(next_id++), b = "N" + std::to_string(next_id++);
+      const ModelPoint pa = free_point(next);
+      next[a] = pa;
+      const ModelPoint pb = free_point(next);
+      next.erase(a);
+      std::string script = "add " + a + " " + std::to_string(pa.x) + " " + std::to_string(pa.y) + " 1\n" +
+                           "add " + b + " " + std::to_string(pb.x) + " " + std::to_string(pb.y) + " 2\n" +
+                           "undo\n" + "remove " + a + "\n";
+      session->apply(script, "script.txt", "apply");
+      label = "apply";
+    } else if (what == 7 && current > 0) {
+      const std::uint64_t k = std::uniform_int_distribution<std::uint64_t>(1, current)(random);
+      session->undo(k);
+      current -= k;
+      edit = false;
+      label = "undo " + std::to_string(k);
+    } else if (what == 8 && current + 1 < versions.size()) {
+      const std::uint64_t k = std::uniform_int_distribution<std::uint64_t>(1, versions.size() - 1 - current)(random);
+      session->redo(k);
+      current += k;
+      edit = false;
+      label = "redo " + std::to_string(k);
+    } else {
+      const std::uint64_t v = std::uniform_int_distribution<std::uint64_t>(0, versions.size() - 1)(random);
+      session->restore(v);
+      current = v;
+      edit = false;
+      label = "restore " + std::to_string(v);
+    }
+    if (edit) {
+      versions.resize(current + 1);
+      versions.push_back(next);
+      ++current;
+    }
+    ASSERT_EQ(session->state().current, current) << label;
+    expect_site_holds(site, versions[current], "step " + std::to_string(step) + ": " + label);
+  }
+  // Every version, exported after a restore, is what a fresh build gives.
+  for (std::uint64_t v = 0; v < versions.size(); v += 7) {
+    const io::Mesh mesh = Session(site).mesh(v);
+    std::set<CoordinateTriangle> exported;
+    for (const auto& t : mesh.triangles) {
+      CoordinateTriangle c;
+      for (int k = 0; k < 3; ++k) c[k] = {mesh.vertices[t[k]][0], mesh.vertices[t[k]][1]};
+      exported.insert(canonical(c));
+    }
+    EXPECT_EQ(exported, fresh_triangles(versions[v])) << "export of version " << v;
+  }
+}
+
+TEST(Session, DisableAndEnableSwitchOneVersion) {
+  TempDir dir("switch");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model{{"1", {0, 0, 1}}, {"2", {10, 0, 2}}, {"3", {0, 10, 3}}, {"4", {10, 10, 4}}};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  Session s(site);
+  s.add({"5", 5, 5, 9, std::string("spot")}, "add 5");  // version 1
+  s.add({"6", 2, 7, 8, std::nullopt}, "add 6");         // version 2
+  EXPECT_EQ(s.disable(1, "disable 1").version, 3u);
+  Model expected = model;
+  expected["6"] = {2, 7, 8};
+  expect_site_holds(site, expected, "after disable 1");
+  EXPECT_THROW(s.disable(1, "again"), SiteError);
+  EXPECT_EQ(s.enable(1, "enable 1").version, 4u);
+  expected["5"] = {5, 5, 9};
+  expect_site_holds(site, expected, "after enable 1");
+  try {
+    s.enable(1, "again");
+    FAIL();
+  } catch (const SiteError& e) {
+    EXPECT_EQ(std::string(e.what()), site.string() + ": version 1 is not disabled");
+  }
+  s.move({"6", 3, 7, 8, std::nullopt}, "move 6");
+  try {
+    s.disable(2, "disable 2");
+    FAIL();
+  } catch (const SiteError& e) {
+    EXPECT_EQ(std::string(e.what()), site.string() + ": cannot disable version 2: point '6' was changed by a later version");
+  }
+  const VersionDiff d = s.diff(0, 5);
+  EXPECT_EQ(d.added, (std::vector<std::string>{"5", "6"}));
+  EXPECT_TRUE(d.removed.empty() && d.moved.empty());
+  EXPECT_GT(d.triangles_added, 0u);
+}
+
+TEST(Session, AFailedEditChangesNothing) {
+  TempDir dir("failed");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model{{"1", {0, 0, 1}}, {"2", {10, 0, 2}}, {"3", {0, 10, 3}}};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  Session s(site);
+  s.add({"4", 4, 4, 4, std::nullopt}, "add 4");
+  model["4"] = {4, 4, 4};
+  auto expect_error = [&](auto&& call, const std::string& message) {
+    try {
+      call();
+      ADD_FAILURE() << "no error, expected " << message;
+    } catch (const SiteError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+      EXPECT_EQ(e.kind, SiteError::Kind::bad_edit);
+    }
+    expect_site_holds(site, model, message);
+    EXPECT_EQ(s.state().current, 1u);
+    EXPECT_EQ(s.log().size(), 2u);
+  };
+  const std::string name = site.string();
+  expect_error([&] { s.add({"2", 5, 5, 5, std::nullopt}, "add"); }, name + ": id '2' is in the site already");
+  expect_error([&] { s.add({"9", 10, 0, 5, std::nullopt}, "add"); },
+               name + ": the point is already in the TIN as id '2' in 'add 9 10 0 5'");
+  expect_error([&] { s.add({"a b", 1, 2, 5, std::nullopt}, "add"); },
+               name + ": id 'a b' is not a valid point id (empty, or with a blank or '#')");
+  expect_error([&] { s.remove("7", "remove"); }, name + ": unknown id '7'");
+  expect_error([&] { s.move({"7", 1, 1, 1, std::nullopt}, "move"); }, name + ": unknown id '7'");
+  expect_error([&] { s.apply("add 10 1 1 1\nremove 1\nremove 99\n", "day.txt", "apply"); },
+               "day.txt:3: unknown id '99' in 'remove 99'");
+  expect_error([&] { s.apply("add 10 1 1 1\nadd 11 2 x 1\n", "day.txt", "apply"); },
+               "day.txt:2: y 'x' is not a number in 'add 11 2 x 1'");
+  io::PointTable day = table_of({{"12", {3, 3, 3}}, {"3", {7, 7, 7}}});
+  expect_error([&] { s.import(day, "day.pnezd", false, "import"); },
+               "day.pnezd:2: id '3' is in the site already (use --update to move it)");
+  expect_error([&] { s.undo(5); }, name + ": cannot undo 5 versions, only 1 to undo");
+  expect_error([&] { s.redo(1); }, name + ": cannot redo 1 versions, only 0 to redo");
+  expect_error([&] { s.restore(9); }, name + ": no version 9 (versions 0 to 1)");
+  // --update moves the existing ids.
+  s.import(day, "day.pnezd", true, "import --update");
+  model["12"] = {3, 3, 3};
+  model["3"] = {7, 7, 7};
+  expect_site_holds(site, model, "import --update");
+}
+
+void write_file(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string open_error(const fs::path& path) {
+  try {
+    Session s(path);
+    s.info();
+    s.add({"new", 123.5, 456.5, 1, std::nullopt}, "add");
+  } catch (const SiteError& e) {
+    EXPECT_EQ(e.kind, SiteError::Kind::bad_file);
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Site, RefusesWhatIsNotASiteOfThisLayout) {
+  TempDir dir("refuse");
+  const fs::path missing = dir.path / "missing.gpkg";
+  EXPECT_EQ(open_error(missing), missing.string() + ": cannot open the site (no such file or not readable)");
+  const fs::path text = dir.path / "points.gpkg";
+  write_file(text, "1,2,3,4,CP\n");
+  EXPECT_EQ(open_error(text), text.string() + ": not a SQLite file (a tin site is a GeoPackage)");
+  const fs::path foreign = dir.path / "foreign.gpkg";
+  {
+    sqlite3* db = nullptr;
+    sqlite3_open(foreign.c_str(), &db);
+    sqlite3_exec(db, "CREATE TABLE t(x)", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+  }
+  EXPECT_EQ(open_error(foreign), foreign.string() + ": not a GeoPackage (application_id is 0x00000000)");
+  {
+    sqlite3* db = nullptr;
+    sqlite3_open(foreign.c_str(), &db);
+    sqlite3_exec(db, "PRAGMA application_id = 1196444487", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+  }
+  EXPECT_EQ(open_error(foreign), foreign.string() + ": not a tin site (no tin_layout table)");
+
+  const fs::path old = dir.path / "old.gpkg";
+  Model model;
+  for (int i = 0; i < 400; ++i) model[std::to_string(i)] = {double(i % 20), double(i / 20) + (i % 3) * 0.25, double(i)};
+  const io::PointTable points = table_of(model);
+  Session::create(old, {&points, "p.txt", std::nullopt, "create"});
+  {
+    sqlite3* db = nullptr;
+    sqlite3_open(old.c_str(), &db);
+    sqlite3_exec(db, "UPDATE tin_layout SET layout_version = 0", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+  }
+  EXPECT_EQ(open_error(old), old.string() + ": site layout version 0 is not this tin's (1): refusing to read it");
+
+  // Truncated: the header survives, pages are missing.
+  const fs::path cut = dir.path / "cut.gpkg";
+  Session::create(cut, {&points, "p.txt", std::nullopt, "create"});
+  const auto size = fs::file_size(cut);
+  fs::resize_file(cut, size / 2);
+  const std::string message = open_error(cut);
+  EXPECT_EQ(message.rfind(cut.string() + ": the file is corrupt (", 0), 0u) << message;
+
+  // Overwritten pages in the middle.
+  const fs::path garbled = dir.path / "garbled.gpkg";
+  Session::create(garbled, {&points, "p.txt", std::nullopt, "create"});
+  {
+    std::fstream f(garbled, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(4096 * 2);
+    const std::string noise(4096 * 3, '\x5a');
+    f.write(noise.data(), static_cast<std::streamsize>(noise.size()));
+  }
+  const std::string garbled_message = open_error(garbled);
+  EXPECT_EQ(garbled_message.rfind(garbled.string() + ": ", 0), 0u) << garbled_message;
+  EXPECT_NE(garbled_message, "(no error)");
+
+  EXPECT_THROW(Session::create(old, {&points, "p.txt", std::nullopt, "create"}), SiteError);
+}
+
+TEST(Site, ASecondWriterIsToldTheSiteIsLocked) {
+  TempDir dir("lock");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model{{"1", {0, 0, 1}}, {"2", {10, 0, 2}}, {"3", {0, 10, 3}}};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  Site holder(site);
+  holder.begin_edit();
+  Session other(site);
+  try {
+    other.add({"4", 4, 4, 4, std::nullopt}, "add");
+    FAIL();
+  } catch (const SiteError& e) {
+    EXPECT_EQ(e.kind, SiteError::Kind::locked);
+    EXPECT_EQ(std::string(e.what()), site.string() + ": site is locked by another edit");
+  }
+  // Readers are not blocked by a writer (WAL).
+  EXPECT_EQ(other.info().points, 3u);
+  holder.rollback();
+  other.add({"4", 4, 4, 4, std::nullopt}, "add");
+  model["4"] = {4, 4, 4};
+  expect_site_holds(site, model, "after the lock is released");
+}
+
+TEST(GeoPackageGeometry, BlobsHoldTheHeaderEnvelopeAndWkb) {
+  const std::vector<std::uint8_t> point = point_blob({1.5, -2.25, 3}, 4326);
+  ASSERT_EQ(point.size(), 8u + 48u + 29u);
+  EXPECT_EQ(point[0], 'G');
+  EXPECT_EQ(point[1], 'P');
+  EXPECT_EQ(point[3], 0x05);  // little-endian, xyz envelope
+  const std::optional<Point3> back = read_point_blob(point);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->x, 1.5);
+  EXPECT_EQ(back->y, -2.25);
+  EXPECT_EQ(back->z, 3);
+  const std::vector<std::uint8_t> triangle = triangle_blob({{{0, 0, 1}, {1, 0, 2}, {0, 1, 3}}}, -1);
+  EXPECT_EQ(triangle.size(), 8u + 48u + 13u + 4u * 24u);
+  EXPECT_FALSE(read_point_blob(triangle));
+}
+
+}  // namespace
+}  // namespace tin::session
