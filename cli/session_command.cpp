@@ -222,6 +222,12 @@ int session_command(const std::vector<std::string>& raw) {
   } catch (const session::SiteError& e) {
     std::fprintf(stderr, "tin session %s: %s\n", verb.c_str(), e.what());
     return e.kind == session::SiteError::Kind::locked ? 3 : 1;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "tin session %s: %s\n", verb.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {  // A point file or an output that failed (io's errors).
+    std::fprintf(stderr, "tin session %s: %s\n", verb.c_str(), e.what());
+    return 1;
   }
 }
 
