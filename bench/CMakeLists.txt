@@ -32,3 +32,8 @@ add_custom_target(bench-smoke
 # restore() against CGAL's remove/insert (plain and with the hierarchy).
 add_executable(tin-bench-dynamic bench_dynamic.cpp)
 target_link_libraries(tin-bench-dynamic PRIVATE tin_core CGAL::CGAL)
+
+# tin-bench-session: survey sessions through the library (create, cold open
+# against a fresh build, time per edit); bench_session.py times the commands.
+add_executable(tin-bench-session bench_session.cpp)
+target_link_libraries(tin-bench-session PRIVATE tin_session tin_core)

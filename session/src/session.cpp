@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <unordered_map>
@@ -143,8 +144,14 @@ struct TouchedPoint {
 Session::Session(const std::filesystem::path& path, bool wait_for_lock) : path_(path), site_(path, wait_for_lock) {}
 Session::~Session() = default;
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+}  // namespace
+
 void Session::load() {
   memory_.reset();
+  const auto read_start = Clock::now();
   auto memory = std::make_unique<Memory>();
   memory->frame = io::CoordinateFrame::from_text(site_.frame_text(), site_.name() + " (tin_frame)");
   std::vector<editing::KeyedPoint> keyed;
@@ -157,6 +164,8 @@ void Session::load() {
     states.push_back(p);
     fids.push_back(fid);
   });
+  load_timing_.read_s = seconds_since(read_start);
+  const auto build_start = Clock::now();
   const std::vector<std::size_t> repeated = memory->tin.load(keyed);
   if (!repeated.empty())
     throw SiteError(SiteError::Kind::bad_file, site_.name() + ": the file is corrupt (point '" +
@@ -169,8 +178,11 @@ void Session::load() {
       memory->state_of_vertex[v] = std::move(states[i]);
       memory->fid_of_vertex[v] = fids[i];
     }
+  load_timing_.build_s = seconds_since(build_start);
+  const auto mirror_start = Clock::now();
   memory->mirror.rebuild(t);
   memory->mirror.set_recording(true);
+  load_timing_.mirror_s = seconds_since(mirror_start);
   memory->tin.set_update_observer(on_update, &memory->mirror);
   memory->generation = site_.state().generation;
   memory_ = std::move(memory);

@@ -116,6 +116,14 @@ class Session {
   // coordinates: vertices in point-id order, then every triangle.
   io::Mesh mesh(std::optional<std::uint64_t> version = std::nullopt);
   SiteInfo info();
+  // Where the last cold open (the first call, or one after another process's
+  // edit) spent its time: reading the points, the batch build of the TIN, and
+  // the triangle list it follows edits with.
+  struct LoadTiming {
+    double read_s = 0, build_s = 0, mirror_s = 0;
+  };
+  LoadTiming load_timing() const { return load_timing_; }
+
   // The live point ids of the current version with their points, sorted by id.
   std::vector<std::pair<std::string, PointState>> points();
 
@@ -130,6 +138,7 @@ class Session {
   std::filesystem::path path_;
   Site site_;
   std::unique_ptr<Memory> memory_;
+  LoadTiming load_timing_;
 };
 
 }  // namespace tin::session
