@@ -27,8 +27,8 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::stoul(argv[i]));
   if (sizes.empty()) sizes = {10000, 100000};
-  std::printf("%9s %9s %8s %8s %8s %8s %9s %8s %8s %8s %8s\n", "points", "create_s", "read_s", "build_s", "mirror_s",
-              "open_s", "fresh_s", "add_ms", "remove_ms", "move_ms", "undo_ms");
+  std::printf("%9s %9s %8s %8s %8s %8s %9s %9s %8s %8s %8s %8s\n", "points", "create_s", "read_s", "build_s", "mirror_s",
+              "open_s", "fresh_s", "tri_rd_s", "add_ms", "remove_ms", "move_ms", "undo_ms");
   for (std::size_t n : sizes) {
     std::mt19937_64 random(n);
     std::uniform_real_distribution<double> coordinate(0.0, 1000.0);
@@ -49,6 +49,20 @@ int main(int argc, char** argv) {
     session.add({"first", 500.5, 500.25, 1, std::nullopt}, "add");  // Opens cold, then the edit.
     const double open_s = seconds_since(start);
     const auto timing = session.load_timing();
+
+    // What opening from the stored triangles instead would read at least:
+    // the corners of every triangle row (the core has no constructor from
+    // a stored mesh; docs/sessions.md).
+    start = Clock::now();
+    std::size_t corner_sum = 0;
+    {
+      tin::session::Site stored(site);
+      stored.begin_read();
+      tin::session::Statement rows = stored.database().prepare("SELECT a, b, c FROM triangles");
+      while (rows.step()) corner_sum += static_cast<std::size_t>(rows.integer(0) + rows.integer(1) + rows.integer(2));
+      stored.rollback();
+    }
+    const double triangles_s = seconds_since(start);
 
     std::vector<tin::Point2> xy(n);
     for (std::size_t i = 0; i < n; ++i) xy[i] = {table.x[i], table.y[i]};
@@ -71,10 +85,11 @@ int main(int argc, char** argv) {
       session.move({std::to_string(k + 1001), coordinate(random), coordinate(random), 7, std::nullopt}, "move");
     });
     const double undo_ms = per_edit_ms([&](int) { session.undo(1); });
-    std::printf("%9zu %9.2f %8.3f %8.3f %8.3f %8.3f %9.3f %8.2f %8.2f %8.2f %8.2f\n", n, create_s, timing.read_s,
-                timing.build_s, timing.mirror_s, open_s, fresh_s, add_ms, remove_ms, move_ms, undo_ms);
+    std::printf("%9zu %9.2f %8.3f %8.3f %8.3f %8.3f %9.3f %9.3f %8.2f %8.2f %8.2f %8.2f\n", n, create_s, timing.read_s,
+                timing.build_s, timing.mirror_s, open_s, fresh_s, triangles_s, add_ms, remove_ms, move_ms, undo_ms);
     std::fflush(stdout);
     std::filesystem::remove(site);
+    if (corner_sum == 0) std::printf("(no triangles read)\n");
   }
   return 0;
 }

@@ -101,9 +101,17 @@ io::PointTable read_inputs(const std::vector<std::string>& inputs, const Argumen
   return table;
 }
 
-std::string history_text(const std::string& verb, const std::vector<std::string>& raw) {
+// The command as typed, without the site's own name.
+std::string history_text(const std::string& verb, const std::vector<std::string>& raw, const std::string& site) {
   std::string text = verb;
-  for (std::size_t k = 1; k < raw.size(); ++k) text += " " + raw[k];  // raw[0] is the site.
+  bool site_skipped = false;
+  for (const std::string& word : raw) {
+    if (!site_skipped && word == site) {
+      site_skipped = true;
+      continue;
+    }
+    text += " " + word;
+  }
   return text;
 }
 
@@ -117,7 +125,7 @@ int run(const std::string& verb, const std::vector<std::string>& raw) {
   if (args.positional().empty()) throw UsageError("expected a SITE file\n" + std::string(kSessionUsage));
   const std::string site = args.positional()[0];
   const std::vector<std::string>& p = args.positional();
-  const std::string command = history_text(verb, raw);
+  const std::string command = history_text(verb, raw, site);
 
   if (creating) {
     const GeographicOptions geographic = parse_geographic_options(args);
