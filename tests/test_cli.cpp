@@ -226,7 +226,7 @@ TEST_F(Cli, BuildMergesInputsOfSeveralFormats) {
   EXPECT_NE(r.out.find("\"inputs\": 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"locate\": \"walk\""), std::string::npos) << r.out;  // the fastest exact build
   EXPECT_NE(r.out.find("\"order\": \"spatial\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\"project_s\": 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"project_s\": "), std::string::npos) << r.out;  // measured since the geographic frame
   const tin::io::Mesh mesh = tin::io::read_mesh(output);
   ASSERT_EQ(mesh.vertices.size(), 5u);
   EXPECT_EQ(mesh.vertices[2][0], 10.0);  // b's first point: easting 10, northing 10
