@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,8 +28,8 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::stoul(argv[i]));
   if (sizes.empty()) sizes = {10000, 100000};
-  std::printf("%9s %9s %8s %8s %8s %8s %9s %9s %8s %8s %8s %8s\n", "points", "create_s", "read_s", "build_s", "mirror_s",
-              "open_s", "fresh_s", "tri_rd_s", "add_ms", "remove_ms", "move_ms", "undo_ms");
+  std::printf("%9s %9s %8s %8s %8s %8s %9s %9s %9s %8s %8s %8s %8s\n", "points", "create_s", "read_s", "build_s", "mirror_s",
+              "open_s", "fresh_s", "journal_s", "tri_rd_s", "add_ms", "remove_ms", "move_ms", "undo_ms");
   for (std::size_t n : sizes) {
     std::mt19937_64 random(n);
     std::uniform_real_distribution<double> coordinate(0.0, 1000.0);
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
     tin::session::Session::create(site, {&table, "points", std::nullopt, "create"});
     const double create_s = seconds_since(start);
 
-    tin::session::Session session(site);
+    auto owned = std::make_unique<tin::session::Session>(site);
+    tin::session::Session& session = *owned;
     start = Clock::now();
     session.add({"first", 500.5, 500.25, 1, std::nullopt}, "add");  // Opens cold, then the edit.
     const double open_s = seconds_since(start);
@@ -70,6 +72,13 @@ int main(int argc, char** argv) {
     tin::Triangulation fresh({.locate = tin::LocateMethod::walk, .record_changes = false, .max_versions = 0});
     fresh.insert_batch(xy, table.z);
     const double fresh_s = seconds_since(start);
+    // The same build with EditableTin's options (journal and change records
+    // on), to split the cold open's build: the core's bookkeeping, or the
+    // editor's key map.
+    start = Clock::now();
+    tin::Triangulation journaled({.locate = tin::LocateMethod::walk});
+    journaled.insert_batch(xy, table.z);
+    const double journaled_s = seconds_since(start);
 
     const int edits = 100;
     auto per_edit_ms = [&](auto&& edit) {
@@ -85,9 +94,10 @@ int main(int argc, char** argv) {
       session.move({std::to_string(k + 1001), coordinate(random), coordinate(random), 7, std::nullopt}, "move");
     });
     const double undo_ms = per_edit_ms([&](int) { session.undo(1); });
-    std::printf("%9zu %9.2f %8.3f %8.3f %8.3f %8.3f %9.3f %9.3f %8.2f %8.2f %8.2f %8.2f\n", n, create_s, timing.read_s,
-                timing.build_s, timing.mirror_s, open_s, fresh_s, triangles_s, add_ms, remove_ms, move_ms, undo_ms);
+    std::printf("%9zu %9.2f %8.3f %8.3f %8.3f %8.3f %9.3f %9.3f %9.3f %8.2f %8.2f %8.2f %8.2f\n", n, create_s,
+                timing.read_s, timing.build_s, timing.mirror_s, open_s, fresh_s, journaled_s, triangles_s, add_ms, remove_ms, move_ms, undo_ms);
     std::fflush(stdout);
+    owned.reset();
     std::filesystem::remove(site);
     if (corner_sum == 0) std::printf("(no triangles read)\n");
   }

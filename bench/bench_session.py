@@ -6,7 +6,7 @@ from it, then `add`, `remove` and `undo` commands (each its own process,
 each one SQLite transaction), against `tin build` of the same file and
 `tin --help` (the process start alone). Prints medians in milliseconds.
 
-usage: bench_session.py TIN [N...]   (default 10000 100000)
+usage: bench_session.py TIN [N...]   (default 10000 100000; REPEATS=7 in the environment)
 """
 import os
 import random
@@ -26,7 +26,7 @@ def timed(*args):
 def main():
     tin = sys.argv[1]
     sizes = [int(n) for n in sys.argv[2:]] or [10000, 100000]
-    repeats = 7
+    repeats = int(os.environ.get("REPEATS", "7"))
     start_ms = statistics.median(timed(tin, "--help") for _ in range(repeats))
     print(f"process start (tin --help): {start_ms:.1f} ms")
     print(f"{'points':>9} {'create_s':>9} {'build_ms':>9} {'add_ms':>8} {'remove_ms':>9} {'undo_ms':>8} {'info_ms':>8}")

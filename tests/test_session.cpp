@@ -373,6 +373,29 @@ TEST(Site, RefusesWhatIsNotASiteOfThisLayout) {
   EXPECT_THROW(Session::create(old, {&points, "p.txt", std::nullopt, "create"}), SiteError);
 }
 
+TEST(Site, ACreateIgnoresTheWalOfADeletedSite) {
+  TempDir dir("stale_wal");
+  const fs::path site = dir.path / "site.gpkg";
+  const fs::path wal = site.string() + "-wal", saved = dir.path / "saved-wal";
+  Model model;
+  for (int i = 0; i < 300; ++i) model[std::to_string(i)] = {double(i % 17), double(i / 17) + 0.5 * (i % 2), double(i)};
+  const io::PointTable points = table_of(model);
+  Session::create(site, {&points, "p.txt", std::nullopt, "create"});
+  {
+    Session s(site);
+    s.remove("5", "remove");  // Leaves frames in the WAL while the session is open.
+    ASSERT_TRUE(fs::exists(wal));
+    fs::copy_file(wal, saved);
+  }
+  fs::remove(site);
+  fs::copy_file(saved, wal);  // What `rm site.gpkg` leaves when a session was killed.
+  Session::create(site, {&points, "p.txt", std::nullopt, "create"});
+  Session s(site);
+  s.add({"new", 0.25, 0.75, 1, std::nullopt}, "add");
+  model["new"] = {0.25, 0.75, 1};
+  expect_site_holds(site, model, "the new site");
+}
+
 TEST(Site, ASecondWriterIsToldTheSiteIsLocked) {
   TempDir dir("lock");
   const fs::path site = dir.path / "site.gpkg";

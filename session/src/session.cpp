@@ -395,6 +395,11 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
   // Written beside the target and renamed when complete: a failed or killed
   // create leaves no half-made site.
   const std::filesystem::path temporary = path.string() + ".creating";
+  // A -wal or -shm file without its database is what a deleted site leaves
+  // behind; SQLite cannot tell it belongs to no database and would replay
+  // it into the new one, so it goes (the temporary's likewise).
+  for (const std::filesystem::path& stale : {temporary, path})
+    for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(stale.string() + suffix);
   std::filesystem::remove(temporary);
   try {
     Site::create(temporary, crs, frame.to_text());
