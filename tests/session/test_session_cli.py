@@ -293,6 +293,16 @@ class SessionCliTest(unittest.TestCase):
         _, err = waiting.communicate(timeout=60)
         self.assertEqual(waiting.returncode, 0, err)
         self.assertEqual(site.points()["4"], (4.0, 4.0, 4.0))
+        # A reader in the middle of a read (QGIS drawing the layers) does not
+        # block an edit, and keeps seeing the version it started reading.
+        reader = sqlite3.connect(site.path, isolation_level=None)
+        reader.execute("BEGIN")
+        self.assertEqual(reader.execute("SELECT count(*) FROM points").fetchone()[0], 4)
+        run("add", site.path, "5", 6, 1, 5)  # Blocked, it would fail with exit 3 after 2 s.
+        self.assertEqual(reader.execute("SELECT count(*) FROM points").fetchone()[0], 4)
+        reader.execute("COMMIT")
+        self.assertEqual(reader.execute("SELECT count(*) FROM points").fetchone()[0], 5)
+        reader.close()
 
     def test_bad_files_and_bad_edits_through_the_cli(self):
         text = os.path.join(self.dir, "notes.gpkg")
