@@ -86,4 +86,24 @@ std::optional<Point3> read_point_blob(std::span<const std::uint8_t> blob) {
   return Point3{read(wkb + 5, 0.0), read(wkb + 13, 0.0), read(wkb + 21, 0.0)};
 }
 
+bool blob_is_empty(std::span<const std::uint8_t> blob) { return blob.size() >= 4 && (blob[3] & 0x10) != 0; }
+
+std::optional<std::array<double, 4>> blob_envelope(std::span<const std::uint8_t> blob) {
+  if (blob.size() < 8 || blob[0] != 'G' || blob[1] != 'P' || blob_is_empty(blob)) return std::nullopt;
+  const std::uint8_t flags = blob[3];
+  if (((flags >> 1) & 7) != 0 && blob.size() >= 40) {
+    std::array<double, 4> envelope;
+    for (int k = 0; k < 4; ++k) {
+      std::uint8_t bytes[8];
+      std::memcpy(bytes, blob.data() + 8 + 8 * k, 8);
+      if ((flags & 1) == 0) std::reverse(bytes, bytes + 8);
+      std::memcpy(&envelope[k], bytes, 8);
+    }
+    return envelope;
+  }
+  const std::optional<Point3> p = read_point_blob(blob);
+  if (!p) return std::nullopt;
+  return std::array<double, 4>{p->x, p->x, p->y, p->y};
+}
+
 }  // namespace tin::session

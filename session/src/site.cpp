@@ -1,6 +1,7 @@
 #include "tin_session/site.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sqlite3.h>
@@ -53,6 +54,56 @@ CREATE TABLE tin_changes (
   after_x DOUBLE, after_y DOUBLE, after_z DOUBLE, after_work_x DOUBLE, after_work_y DOUBLE, after_description TEXT,
   PRIMARY KEY (version, seq)) WITHOUT ROWID;
 )sql";
+
+// The GeoPackage R-tree extension for a layer (OGC 12-128r18, annex F.3):
+// the rtree table and the triggers that keep it in step with every write,
+// ours or another program's (QGIS editing the layer).
+std::string rtree_sql(const std::string& t) {
+  const std::string r = "rtree_" + t + "_geom";
+  const std::string values = "VALUES (NEW.fid, ST_MinX(NEW.geom), ST_MaxX(NEW.geom), ST_MinY(NEW.geom), ST_MaxY(NEW.geom))";
+  return "CREATE VIRTUAL TABLE " + r + " USING rtree(id, minx, maxx, miny, maxy);"
+         "CREATE TRIGGER " + r + "_insert AFTER INSERT ON " + t +
+         " WHEN (new.geom NOT NULL AND NOT ST_IsEmpty(NEW.geom)) BEGIN INSERT OR REPLACE INTO " + r + " " + values + "; END;"
+         "CREATE TRIGGER " + r + "_update1 AFTER UPDATE OF geom ON " + t +
+         " WHEN OLD.fid = NEW.fid AND (NEW.geom NOTNULL AND NOT ST_IsEmpty(NEW.geom)) BEGIN INSERT OR REPLACE INTO " + r +
+         " " + values + "; END;"
+         "CREATE TRIGGER " + r + "_update2 AFTER UPDATE OF geom ON " + t +
+         " WHEN OLD.fid = NEW.fid AND (NEW.geom IS NULL OR ST_IsEmpty(NEW.geom)) BEGIN DELETE FROM " + r +
+         " WHERE id = OLD.fid; END;"
+         "CREATE TRIGGER " + r + "_update3 AFTER UPDATE ON " + t +
+         " WHEN OLD.fid != NEW.fid AND (NEW.geom NOTNULL AND NOT ST_IsEmpty(NEW.geom)) BEGIN DELETE FROM " + r +
+         " WHERE id = OLD.fid; INSERT OR REPLACE INTO " + r + " " + values + "; END;"
+         "CREATE TRIGGER " + r + "_update4 AFTER UPDATE ON " + t +
+         " WHEN OLD.fid != NEW.fid AND (NEW.geom IS NULL OR ST_IsEmpty(NEW.geom)) BEGIN DELETE FROM " + r +
+         " WHERE id IN (OLD.fid, NEW.fid); END;"
+         "CREATE TRIGGER " + r + "_delete AFTER DELETE ON " + t + " WHEN old.geom NOT NULL BEGIN DELETE FROM " + r +
+         " WHERE id = OLD.fid; END;";
+}
+
+// ST_MinX, ST_MaxX, ST_MinY, ST_MaxY and ST_IsEmpty over geometry blobs, the
+// SQL functions the R-tree triggers call (GDAL registers its own; a
+// connection of ours needs these).
+void envelope_function(sqlite3_context* context, int, sqlite3_value** argv) {
+  const int which = static_cast<int>(reinterpret_cast<std::intptr_t>(sqlite3_user_data(context)));
+  const auto* data = static_cast<const std::uint8_t*>(sqlite3_value_blob(argv[0]));
+  const std::span<const std::uint8_t> blob(data, static_cast<std::size_t>(sqlite3_value_bytes(argv[0])));
+  if (which == 4) {
+    sqlite3_result_int(context, data ? blob_is_empty(blob) : 1);
+    return;
+  }
+  const std::optional<std::array<double, 4>> envelope = data ? blob_envelope(blob) : std::nullopt;
+  if (envelope)
+    sqlite3_result_double(context, (*envelope)[which]);
+  else
+    sqlite3_result_null(context);
+}
+
+void register_geometry_functions(sqlite3* db) {
+  const char* names[] = {"ST_MinX", "ST_MaxX", "ST_MinY", "ST_MaxY", "ST_IsEmpty"};
+  for (std::intptr_t k = 0; k < 5; ++k)
+    sqlite3_create_function_v2(db, names[k], 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, reinterpret_cast<void*>(k),
+                               envelope_function, nullptr, nullptr, nullptr);
+}
 
 // The first 16 bytes of every SQLite database file.
 constexpr char kSqliteMagic[16] = "SQLite format 3";
@@ -110,6 +161,7 @@ void Site::create(const std::filesystem::path& path, const SiteCrs& crs, const s
   if (std::filesystem::exists(path))
     throw SiteError(SiteError::Kind::bad_file, path.string() + ": the site exists already");
   Database db(path, Database::Mode::create, kBusyTimeoutMs);
+  register_geometry_functions(db.handle());
   db.execute("PRAGMA application_id = " + std::to_string(kApplicationIdGpkg) +
              "; PRAGMA user_version = " + std::to_string(kGeoPackageVersion) + "; PRAGMA journal_mode = WAL");
   db.execute("BEGIN IMMEDIATE");
@@ -129,6 +181,13 @@ void Site::create(const std::filesystem::path& path, const SiteCrs& crs, const s
              "('triangles', 'features', 'triangles', 'TIN triangles of the current version', " + srs + ")");
   db.execute("INSERT INTO gpkg_geometry_columns VALUES('points', 'geom', 'POINT', " + srs + ", 1, 0),"
              "('triangles', 'geom', 'POLYGON', " + srs + ", 1, 0)");
+  db.execute(
+      "CREATE TABLE gpkg_extensions (table_name TEXT, column_name TEXT, extension_name TEXT NOT NULL,"
+      " definition TEXT NOT NULL, scope TEXT NOT NULL, CONSTRAINT ge_tce UNIQUE (table_name, column_name, extension_name));"
+      "INSERT INTO gpkg_extensions VALUES"
+      "('points', 'geom', 'gpkg_rtree_index', 'http://www.geopackage.org/spec120/#extension_rtree', 'write-only'),"
+      "('triangles', 'geom', 'gpkg_rtree_index', 'http://www.geopackage.org/spec120/#extension_rtree', 'write-only')");
+  db.execute(rtree_sql("points") + rtree_sql("triangles"));
   db.execute("INSERT INTO tin_layout VALUES(" + std::to_string(kLayoutVersion) + ")");
   db.execute("INSERT INTO tin_frame VALUES(" + quoted(frame_text) + ")");
   db.execute("INSERT INTO tin_state VALUES(0, 0, 0)");
@@ -153,6 +212,7 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
               path),
           Database::Mode::read_write, wait_for_lock ? kWaitTimeoutMs : kBusyTimeoutMs) {
   statements_.resize(16);
+  register_geometry_functions(db_.handle());
   check_layout();
   db_.execute("PRAGMA synchronous = FULL");
 }

@@ -108,6 +108,11 @@ class SessionCliTest(unittest.TestCase):
         self.assertEqual(sorted(v[:2] for v in vertices), sorted((x, y) for x, y, _ in model.values()), what)
         self.assertEqual(triangle_set(vertices, triangles), fresh_build_triangles(self.dir, model), what)
         self.assertEqual(site.points(), model, what)
+        with sqlite3.connect(f"file:{site.path}?mode=ro", uri=True) as db:
+            for layer in ("points", "triangles"):
+                fids = db.execute(f"SELECT fid FROM {layer} ORDER BY fid").fetchall()
+                indexed = db.execute(f"SELECT id FROM rtree_{layer}_geom ORDER BY id").fetchall()
+                self.assertEqual(fids, indexed, f"{what}: the {layer} R-tree is out of step")
 
     def test_long_random_run_matches_fresh_builds_and_replays(self):
         rng = random.Random(5)
@@ -218,7 +223,7 @@ class SessionCliTest(unittest.TestCase):
             version_before = site.state()[0]
             process = subprocess.Popen([TIN, "session", verb, site.path, *args],
                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            time.sleep(rng.uniform(0.0, full * 1.1))
+            time.sleep(rng.uniform(0.0, full * 2.0))  # Some runs commit, most are cut.
             if process.poll() is None:
                 process.send_signal(signal.SIGKILL)
                 killed += 1
@@ -344,6 +349,12 @@ class SessionCliTest(unittest.TestCase):
         self.assertIn("3D Point", info)
         self.assertIn("3D Polygon", info)
         self.assertIn('ID["EPSG",4326]', info)
+        for layer, count in (("points", 51), ("triangles", triangles)):
+            sql = subprocess.run(["ogrinfo", "-ro", site.path, "-sql", f"SELECT HasSpatialIndex('{layer}', 'geom')"],
+                                 capture_output=True, text=True, check=True).stdout
+            self.assertIn("= 1", sql, f"{layer} has no spatial index")
+            with sqlite3.connect(site.path) as db:
+                self.assertEqual(db.execute(f"SELECT count(*) FROM rtree_{layer}_geom").fetchone()[0], count)
         geojson = os.path.join(self.dir, "triangles.geojson")
         subprocess.run(["ogr2ogr", "-f", "GeoJSON", geojson, site.path, "triangles"], check=True, capture_output=True)
         with open(geojson) as f:

@@ -30,4 +30,10 @@ std::vector<std::uint8_t> triangle_blob(const std::array<Point3, 3>& corners, st
 // the blob is not one.
 std::optional<Point3> read_point_blob(std::span<const std::uint8_t> blob);
 
+// The blob's 2D envelope {minx, maxx, miny, maxy} from its header, or from
+// the point of a PointZ blob without one; nothing for an empty geometry or
+// a blob that is neither.
+std::optional<std::array<double, 4>> blob_envelope(std::span<const std::uint8_t> blob);
+bool blob_is_empty(std::span<const std::uint8_t> blob);
+
 }  // namespace tin::session

@@ -7,7 +7,10 @@
 //   triangles  PolygonZ fid, geom, a, b, c (the corners' point fids, the
 //                       smallest first, counter-clockwise; UNIQUE)
 //
-// and, beside them, the session's own tables:
+// each with the GeoPackage R-tree spatial index (rtree_points_geom,
+// rtree_triangles_geom, kept by the standard triggers, whose ST_MinX ...
+// ST_IsEmpty functions a Site registers on its connection), and, beside
+// them, the session's own tables:
 //
 //   tin_layout   the layout version (kLayoutVersion)
 //   tin_frame    the coordinate frame as text (geographic_frame.hpp)
