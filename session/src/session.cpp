@@ -18,8 +18,12 @@ using editing::EditCommand;
 
 namespace {
 
-Options tin_options() {
+Options tin_options(bool journal) {
   Options options;
+  // The core's journal serves only the undo and redo lines of a script
+  // (undo across versions applies the stored point changes): without it the
+  // cold build costs about half (docs/sessions.md).
+  options.max_versions = journal ? Options{}.max_versions : 0;
   // The cold build is one batch in spatial order and the edits are single
   // insertions near each other: the walk needs no location history, so a
   // site opens without building a DAG (docs/sessions.md).
@@ -73,12 +77,14 @@ std::vector<std::string> numbered_ids(std::size_t count, std::uint64_t first) {
 // stores per vertex (by the TIN's vertex handle, kept after removal).
 struct Session::Memory {
   io::CoordinateFrame frame;
-  editing::EditableTin tin{tin_options()};
+  explicit Memory(bool journal) : tin(tin_options(journal)), journaled(journal) {}
+  editing::EditableTin tin;
   editing::MeshMirror mirror;
   std::vector<PointState> state_of_vertex;
   std::vector<std::int64_t> fid_of_vertex;
   std::uint64_t generation = 0;
   bool at_current = true;  // False after a look at another version.
+  bool journaled = false;
 
   void grow() {
     const std::size_t slots = tin.triangulation().vertex_slot_count();
@@ -108,6 +114,7 @@ struct Session::Edit {
   // Looking only: the triangles the first `uncounted` commands change are
   // not counted (diff takes the TIN to its first version with them).
   std::size_t uncounted = 0;
+  bool needs_journal = false;  // The commands hold undo or redo lines (a script's).
 
   // A command that gives `id` the state `target` (absent: remove it).
   void set_point(const std::string& id, bool exists, const std::optional<PointState>& target, std::size_t line,
@@ -149,10 +156,10 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 }  // namespace
 
-void Session::load() {
+void Session::load(bool journal) {
   memory_.reset();
   const auto read_start = Clock::now();
-  auto memory = std::make_unique<Memory>();
+  auto memory = std::make_unique<Memory>(journal);
   memory->frame = io::CoordinateFrame::from_text(site_.frame_text(), site_.name() + " (tin_frame)");
   std::vector<editing::KeyedPoint> keyed;
   std::vector<PointState> states;
@@ -188,8 +195,10 @@ void Session::load() {
   memory_ = std::move(memory);
 }
 
-void Session::ensure_loaded() {
-  if (!memory_ || !memory_->at_current || memory_->generation != site_.state().generation) load();
+void Session::ensure_loaded(bool journal) {
+  if (!memory_ || !memory_->at_current || memory_->generation != site_.state().generation ||
+      (journal && !memory_->journaled))
+    load(journal);
 }
 
 // The commands that take the TIN from the current version to `target`
@@ -213,7 +222,7 @@ EditSummary Session::run_edit(Edit& edit) {
   else
     site_.begin_read();
   try {
-    ensure_loaded();
+    ensure_loaded(edit.needs_journal);
     SiteState state = site_.state();
     edit.build(*this, edit, state);
     Memory& m = *memory_;
@@ -439,7 +448,7 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
       // The triangles: the TIN as a fresh session builds it.
       Session session(temporary);
       session.site_.begin_edit();
-      session.load();
+      session.load(false);
       const Memory& m = *session.memory_;
       for (const auto& cell : m.mirror.cells()) {
         int lead = 0;
@@ -537,6 +546,8 @@ EditSummary Session::apply(std::string_view script, const std::string& script_na
   }
   Edit edit;
   edit.kind = "apply";
+  for (const EditCommand& c : parsed)
+    edit.needs_journal |= c.kind == EditCommand::Kind::undo || c.kind == EditCommand::Kind::redo;
   edit.command = command;
   edit.source = script_name;
   edit.build = [&](Session& s, Edit& e, const SiteState&) {

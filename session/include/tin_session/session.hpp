@@ -131,8 +131,8 @@ class Session {
   struct Memory;
   struct Edit;
   EditSummary run_edit(Edit& edit);
-  void load();
-  void ensure_loaded();
+  void load(bool journal);
+  void ensure_loaded(bool journal = false);
   void move_to(std::uint64_t target, Edit& edit);
 
   std::filesystem::path path_;
