@@ -48,7 +48,10 @@ const char* const kSessionUsage =
     "  --wait                  wait for another process's edit to finish instead of failing after 2 s\n"
     "exit codes: 0 done, 1 bad input or edit (nothing changed), 2 bad command line,\n"
     "            3 site is locked by another edit\n"
-    "coordinate frame options (create):\n";
+    "coordinate frame options (create):\n"
+    "  --lonlat, --utm [ZONE], --local, --normalize   as in 'tin build --help': the frame is fitted to\n"
+    "                          the --from points, kept in the site and used for every later point;\n"
+    "                          the layers keep the user's own coordinates (EPSG:4326 for lon/lat)\n";
 
 namespace {
 
@@ -129,6 +132,8 @@ int run(const std::string& verb, const std::vector<std::string>& raw) {
 
   if (creating) {
     const GeographicOptions geographic = parse_geographic_options(args);
+    if (args.value("output-coordinates"))
+      throw UsageError("--output-coordinates does not apply to a site (its layers keep the points' own coordinates)");
     std::vector<std::string> inputs;
     if (args.value("from")) inputs.push_back(*args.value("from"));
     inputs.insert(inputs.end(), p.begin() + 1, p.end());
@@ -219,7 +224,6 @@ int run(const std::string& verb, const std::vector<std::string>& raw) {
 int session_command(const std::vector<std::string>& raw) {
   if (raw.empty() || raw[0] == "--help" || raw[0] == "-h") {
     std::fputs(kSessionUsage, raw.empty() ? stderr : stdout);
-    std::fputs(kGeographicUsage, raw.empty() ? stderr : stdout);
     std::fputs("point input options (create, import):\n", raw.empty() ? stderr : stdout);
     std::fputs(kPointInputUsage, raw.empty() ? stderr : stdout);
     return raw.empty() ? 2 : 0;
