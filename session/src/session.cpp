@@ -164,7 +164,7 @@ void Session::load(bool journal) {
   std::vector<editing::KeyedPoint> keyed;
   std::vector<PointState> states;
   std::vector<std::int64_t> fids;
-  const std::size_t count = site_.point_count();
+  const std::size_t count = site_.largest_point_fid();  // >= the count, without a scan.
   keyed.reserve(count), states.reserve(count), fids.reserve(count);
   site_.read_points([&](std::int64_t fid, const std::string& id, const PointState& p) {
     keyed.push_back({id, {p.work_x, p.work_y}, p.z, keyed.size()});

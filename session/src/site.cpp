@@ -293,6 +293,12 @@ std::size_t Site::point_count() {
   return static_cast<std::size_t>(s.integer(0));
 }
 
+std::size_t Site::largest_point_fid() {
+  Statement s = db_.prepare("SELECT coalesce(max(fid), 0) FROM points");
+  s.step();
+  return static_cast<std::size_t>(s.integer(0));
+}
+
 std::size_t Site::triangle_count() {
   Statement s = db_.prepare("SELECT count(*) FROM triangles");
   s.step();

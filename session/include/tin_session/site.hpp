@@ -119,6 +119,7 @@ class Site {
   std::string frame_text();
   SiteCrs crs();
   std::size_t point_count();
+  std::size_t largest_point_fid();  // 0 when there are no points.
   std::size_t triangle_count();
   // Calls `each` for every point, in fid order.
   void read_points(const std::function<void(std::int64_t fid, const std::string& id, const PointState&)>& each);
