@@ -465,6 +465,7 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
         session.site_.insert_triangle(fids, corners);
       }
       summary.triangles_added = m.mirror.size();
+      session.site_.index_layers();
       session.site_.set_state({0, 0, 1});
       session.site_.commit();
     }

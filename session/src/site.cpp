@@ -58,11 +58,14 @@ CREATE TABLE tin_changes (
 // The GeoPackage R-tree extension for a layer (OGC 12-128r18, annex F.3):
 // the rtree table and the triggers that keep it in step with every write,
 // ours or another program's (QGIS editing the layer).
-std::string rtree_sql(const std::string& t) {
+std::string rtree_table_sql(const std::string& t) {
+  return "CREATE VIRTUAL TABLE rtree_" + t + "_geom USING rtree(id, minx, maxx, miny, maxy);";
+}
+
+std::string rtree_triggers_sql(const std::string& t) {
   const std::string r = "rtree_" + t + "_geom";
   const std::string values = "VALUES (NEW.fid, ST_MinX(NEW.geom), ST_MaxX(NEW.geom), ST_MinY(NEW.geom), ST_MaxY(NEW.geom))";
-  return "CREATE VIRTUAL TABLE " + r + " USING rtree(id, minx, maxx, miny, maxy);"
-         "CREATE TRIGGER " + r + "_insert AFTER INSERT ON " + t +
+  return "CREATE TRIGGER " + r + "_insert AFTER INSERT ON " + t +
          " WHEN (new.geom NOT NULL AND NOT ST_IsEmpty(NEW.geom)) BEGIN INSERT OR REPLACE INTO " + r + " " + values + "; END;"
          "CREATE TRIGGER " + r + "_update1 AFTER UPDATE OF geom ON " + t +
          " WHEN OLD.fid = NEW.fid AND (NEW.geom NOTNULL AND NOT ST_IsEmpty(NEW.geom)) BEGIN INSERT OR REPLACE INTO " + r +
@@ -187,7 +190,9 @@ void Site::create(const std::filesystem::path& path, const SiteCrs& crs, const s
       "INSERT INTO gpkg_extensions VALUES"
       "('points', 'geom', 'gpkg_rtree_index', 'http://www.geopackage.org/spec120/#extension_rtree', 'write-only'),"
       "('triangles', 'geom', 'gpkg_rtree_index', 'http://www.geopackage.org/spec120/#extension_rtree', 'write-only')");
-  db.execute(rtree_sql("points") + rtree_sql("triangles"));
+  // The R-trees are filled and their triggers made by index_layers(), once
+  // the first points and triangles are in (one pass instead of a trigger a row).
+  db.execute(rtree_table_sql("points") + rtree_table_sql("triangles"));
   db.execute("INSERT INTO tin_layout VALUES(" + std::to_string(kLayoutVersion) + ")");
   db.execute("INSERT INTO tin_frame VALUES(" + quoted(frame_text) + ")");
   db.execute("INSERT INTO tin_state VALUES(0, 0, 0)");
@@ -413,6 +418,12 @@ std::vector<PointChange> Site::changes_of(std::uint64_t version) {
 void Site::delete_versions_after(std::uint64_t version) {
   cached(11, "DELETE FROM tin_history WHERE version > ?").bind(1, std::int64_t(version)).run();
   cached(12, "DELETE FROM tin_changes WHERE version > ?").bind(1, std::int64_t(version)).run();
+}
+
+void Site::index_layers() {
+  for (const std::string t : {"points", "triangles"})
+    db_.execute("INSERT INTO rtree_" + t + "_geom SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), ST_MaxY(geom) FROM " +
+                t + " WHERE geom NOT NULL AND NOT ST_IsEmpty(geom);" + rtree_triggers_sql(t));
 }
 
 void Site::touch_contents() {

@@ -99,7 +99,10 @@ class Site {
   static constexpr int kBusyTimeoutMs = 2000;
   static constexpr int kWaitTimeoutMs = 3600 * 1000;
 
-  // Makes a new site file with empty layers. Fails if the file exists.
+  // Makes a new site file with empty layers. Fails if the file exists. The
+  // layers' R-trees are filled, and their triggers made, by index_layers(),
+  // which the creator calls once it has written the first points and
+  // triangles (in the same transaction).
   static void create(const std::filesystem::path& path, const SiteCrs& crs, const std::string& frame_text);
   // Opens an existing site, checking that it is one of this layout.
   Site(const std::filesystem::path& path, bool wait_for_lock = false);
@@ -132,6 +135,7 @@ class Site {
   void insert_triangle(std::array<std::int64_t, 3> fids, const std::array<Point3, 3>& corners);
   void delete_triangle(std::array<std::int64_t, 3> fids);
   void delete_all_triangles();
+  void index_layers();
 
   // --- History -------------------------------------------------------------
   void append_version(const VersionRecord& record, const std::vector<PointChange>& changes);
