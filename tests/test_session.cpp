@@ -297,6 +297,48 @@ TEST(Session, AFailedEditChangesNothing) {
   expect_site_holds(site, model, "import --update");
 }
 
+TEST(Session, AGeographicSiteKeepsItsFrameForLaterPoints) {
+  TempDir dir("lonlat");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  std::mt19937_64 random(2);
+  std::uniform_real_distribution<double> jitter(0.0, 0.01);
+  for (int i = 0; i < 40; ++i) model[std::to_string(i)] = {15 + jitter(random), 46 + jitter(random), 300.0 + i};
+  const io::PointTable first = table_of(model);
+  io::FrameRequest request;
+  request.geographic = true;
+  Session::create(site, {&first, "lonlat.txt", request, "create --lonlat"});
+  Session s(site);
+  EXPECT_EQ(s.info().crs.srs_id, 4326);
+  s.add({"new", 15.02, 45.99, 310, std::string("outside the fitted extent")}, "add");
+  const io::FittedFrame fitted = io::CoordinateFrame::fit(request, first, "lonlat.txt");
+  const io::FramePoint expected = fitted.frame.forward({15.02, 45.99, 310});
+  bool found = false;
+  for (const auto& [id, p] : s.points())
+    if (id == "new") {
+      found = true;
+      EXPECT_EQ(p.x, 15.02);  // The user's own numbers in the layer,
+      EXPECT_EQ(p.y, 45.99);
+      EXPECT_EQ(p.work_x, expected.x);  // the frame's image in the TIN, bit for bit.
+      EXPECT_EQ(p.work_y, expected.y);
+      EXPECT_EQ(p.description, "outside the fitted extent");
+    }
+  EXPECT_TRUE(found);
+  // The TIN is the Delaunay triangulation of the working coordinates.
+  Model working;
+  for (const auto& [id, p] : s.points()) working[id] = {p.work_x, p.work_y, p.z};
+  const io::Mesh mesh = s.mesh();
+  std::map<std::pair<double, double>, std::pair<double, double>> work_of;
+  for (const auto& [id, p] : s.points()) work_of[{p.x, p.y}] = {p.work_x, p.work_y};
+  std::set<CoordinateTriangle> exported;
+  for (const auto& t : mesh.triangles) {
+    CoordinateTriangle c;
+    for (int k = 0; k < 3; ++k) c[k] = work_of.at({mesh.vertices[t[k]][0], mesh.vertices[t[k]][1]});
+    exported.insert(canonical(c));
+  }
+  EXPECT_EQ(exported, fresh_triangles(working));
+}
+
 void write_file(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
