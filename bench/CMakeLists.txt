@@ -39,3 +39,7 @@ if(TIN_BUILD_PLUGIN)
   target_link_libraries(tin-bench-plugin PRIVATE TerrainTIN::vtkTerrainTIN VTK::CommonCore VTK::CommonDataModel
                                                  VTK::FiltersCore)
 endif()
+# tin-bench-session: survey sessions through the library (create, cold open
+# against a fresh build, time per edit); bench_session.py times the commands.
+add_executable(tin-bench-session bench_session.cpp)
+target_link_libraries(tin-bench-session PRIVATE tin_session tin_core)

@@ -21,5 +21,7 @@ int verify_command(const std::vector<std::string>& args);
 extern const char* const kVerifyUsage;
 int rasterize_command(const std::vector<std::string>& args);
 extern const char* const kRasterizeUsage;
+int session_command(const std::vector<std::string>& args);
+extern const char* const kSessionUsage;
 
 }  // namespace tin::cli

@@ -14,6 +14,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  build        triangulate a point file into a TIN (.off, .ply, .obj, .xml, .gpkg)\n"
     "  replay       apply an edit script (add, remove, undo, redo) and write the TIN\n"
+    "  session      edit a survey site kept in one GeoPackage file (add, remove, move, undo, log, ...)\n"
     "  convert      a TIN from one format to another\n"
     "  info         points, triangles, extent, areas, minimum angle and hull length of a TIN\n"
     "  verify       check a TIN against CGAL's Delaunay triangulation of its points\n"
@@ -22,7 +23,8 @@ constexpr const char* kUsage =
     "run 'tin COMMAND --help' for the options of a command\n"
     "messages and progress go to standard error, data to standard output only when asked\n"
     "exit status: 0 done, 1 bad input or failed output (the message names file and line),\n"
-    "             2 bad command line, 3 'tin verify': the TIN is not the Delaunay triangulation\n";
+    "             2 bad command line, 3 'tin verify': the TIN is not the Delaunay triangulation,\n"
+    "             'tin session': the site is locked by another edit\n";
 
 }  // namespace
 
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "build") return tin::cli::build_command(args);
     if (command == "replay") return tin::cli::replay_command(args);
+    if (command == "session") return tin::cli::session_command(args);
     if (command == "experiments") return tin::cli::experiments_command(args);
     if (command == "convert") return tin::cli::convert_command(args);
     if (command == "info") return tin::cli::info_command(args);

@@ -8,6 +8,7 @@ void MeshMirror::clear() {
   cell_of_slot_.clear();
   dirty_.cells.clear();
   dirty_.everything = true;
+  changes_ = Changes{};
 }
 
 void MeshMirror::rebuild(const Triangulation& tin) {
@@ -19,12 +20,14 @@ void MeshMirror::rebuild(const Triangulation& tin) {
     if (tin.is_finite(TriangleId(s))) add_slot(tin, s);
   dirty_.cells.clear();
   dirty_.everything = true;
+  changes_ = Changes{};
 }
 
 void MeshMirror::remove_slot(std::uint32_t slot) {
   if (slot >= cell_of_slot_.size() || cell_of_slot_[slot] == kNoCell) return;  // Not a finite triangle we hold.
   const std::uint32_t cell = cell_of_slot_[slot];
   const std::uint32_t last = static_cast<std::uint32_t>(cells_.size() - 1);
+  if (recording_) changes_.removed.push_back(cells_[cell]);
   if (cell != last) {
     cells_[cell] = cells_[last];
     slot_of_cell_[cell] = slot_of_cell_[last];
@@ -43,6 +46,7 @@ void MeshMirror::add_slot(const Triangulation& tin, std::uint32_t slot) {
   if (!dirty_.everything) dirty_.cells.push_back(static_cast<std::uint32_t>(cells_.size()));
   cells_.push_back({tin.vertex(t, 0), tin.vertex(t, 1), tin.vertex(t, 2)});
   slot_of_cell_.push_back(slot);
+  if (recording_) changes_.added.push_back(cells_.back());
 }
 
 void MeshMirror::apply(const Triangulation& tin) {
@@ -60,6 +64,16 @@ void MeshMirror::apply(const Triangulation& tin) {
 MeshMirror::Dirty MeshMirror::take_dirty() {
   Dirty taken = std::move(dirty_);
   dirty_ = Dirty{};
+  return taken;
+}
+
+}  // namespace tin::editing
+
+namespace tin::editing {
+
+MeshMirror::Changes MeshMirror::take_changes() {
+  Changes taken = std::move(changes_);
+  changes_ = Changes{};
   return taken;
 }
 

@@ -47,6 +47,19 @@ class MeshMirror {
   };
   Dirty take_dirty();
 
+  // With recording on, the triangles (as vertex triples, counter-clockwise)
+  // that apply() removed from the list and added to it since the last
+  // take_changes(); a triangle made and destroyed again is in both. A store
+  // that names triangles by their corners (a GeoPackage layer, a file kept
+  // across processes, where cell numbers do not survive a rebuild) follows
+  // the mesh from these. rebuild() and clear() record nothing.
+  struct Changes {
+    std::vector<std::array<VertexId, 3>> removed;
+    std::vector<std::array<VertexId, 3>> added;
+  };
+  void set_recording(bool on) { recording_ = on; }
+  Changes take_changes();
+
  private:
   static constexpr std::uint32_t kNoCell = 0xFFFFFFFFu;
   void remove_slot(std::uint32_t slot);
@@ -56,6 +69,8 @@ class MeshMirror {
   std::vector<std::uint32_t> slot_of_cell_;
   std::vector<std::uint32_t> cell_of_slot_;
   Dirty dirty_;
+  bool recording_ = false;
+  Changes changes_;
 };
 
 }  // namespace tin::editing

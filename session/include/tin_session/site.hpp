@@ -1,0 +1,161 @@
+// The site file: one SQLite database in the GeoPackage layout (OGC 12-128r18,
+// version 1.3: application_id 'GPKG', user_version 10300), so that QGIS and
+// GDAL open its two layers of the current version:
+//
+//   points     PointZ   fid, geom, point_id TEXT UNIQUE, elevation, description,
+//                       work_x, work_y (the point in the TIN's working plane)
+//   triangles  PolygonZ fid, geom, a, b, c (the corners' point fids, the
+//                       smallest first, counter-clockwise; UNIQUE)
+//
+// each with the GeoPackage R-tree spatial index (rtree_points_geom,
+// rtree_triangles_geom, kept by the standard triggers, whose ST_MinX ...
+// ST_IsEmpty functions a Site registers on its connection), and, beside
+// them, the session's own tables:
+//
+//   tin_layout   the layout version (kLayoutVersion)
+//   tin_frame    the coordinate frame as text (geographic_frame.hpp)
+//   tin_state    current version, newest version, generation (bumped by every commit)
+//   tin_history  one row per version: time, command, counts, kind, target
+//   tin_changes  per version, the point changes that lead to it from the
+//                version before: id, the point before and after (NULL: absent)
+//
+// Every edit is one SQLite transaction, taken with BEGIN IMMEDIATE (the
+// write lock) before anything is read, so two editors never interleave. The
+// journal is WAL with synchronous=FULL: a process killed at any instant
+// leaves the last committed version, and readers (QGIS) never block an edit.
+//
+// Coordinates: geom holds the user's own x, y, z (longitude, latitude for a
+// geographic site, EPSG:4326), work_x/work_y the frame's image of them.
+//
+// Errors are SiteError, what() "PATH: REASON", REASON one of:
+//   cannot open the site (SQLITE MESSAGE)
+//   the site exists already                                 (create)
+//   not a SQLite file (a tin site is a GeoPackage)
+//   not a GeoPackage (application_id is 0x...)
+//   not a tin site (no tin_layout table)
+//   site layout version N is not this tin's (M): refusing to read it
+//   the file is corrupt (SQLITE MESSAGE)                    (any read)
+//   site is locked by another edit                          (Kind::locked)
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tin_session/geopackage_geometry.hpp"
+#include "tin_session/sqlite_database.hpp"
+
+namespace tin::session {
+
+inline constexpr std::int64_t kLayoutVersion = 1;
+inline constexpr std::int32_t kApplicationIdGpkg = 0x47504B47;  // 'GPKG'
+inline constexpr std::int32_t kGeoPackageVersion = 10300;
+
+// A surveyed point as the site stores it.
+struct PointState {
+  double x = 0, y = 0, z = 0;  // The user's coordinates.
+  double work_x = 0, work_y = 0;  // The TIN's plane coordinates (the frame's image of x, y).
+  std::string description;
+  friend bool operator==(const PointState&, const PointState&) = default;
+};
+
+// One point's change within a version.
+struct PointChange {
+  std::string id;
+  std::optional<PointState> before;  // Empty: the id named no point.
+  std::optional<PointState> after;
+};
+
+// A version's row of tin_history.
+struct VersionRecord {
+  std::uint64_t version = 0;
+  std::string time;     // UTC, ISO 8601.
+  std::string command;  // As the user gave it.
+  std::string kind;     // create, add, remove, move, apply, import, disable, enable
+  std::optional<std::uint64_t> target;  // disable, enable: the version switched.
+  std::uint64_t added = 0, removed = 0, moved = 0;
+};
+
+// The coordinate reference system of the layers.
+struct SiteCrs {
+  std::int32_t srs_id = -1;  // -1: undefined Cartesian; 4326: WGS 84 longitude/latitude.
+  std::string name;          // For a site's own CRS (srs_id 100000).
+  std::string wkt;
+};
+
+struct SiteState {
+  std::uint64_t current = 0;
+  std::uint64_t newest = 0;
+  std::uint64_t generation = 0;
+};
+
+class Site {
+ public:
+  // How long a writer waits for another's lock: a short while, or (wait) an hour.
+  static constexpr int kBusyTimeoutMs = 2000;
+  static constexpr int kWaitTimeoutMs = 3600 * 1000;
+
+  // Makes a new site file with empty layers. Fails if the file exists. The
+  // layers' R-trees are filled, and their triggers made, by index_layers(),
+  // which the creator calls once it has written the first points and
+  // triangles (in the same transaction).
+  static void create(const std::filesystem::path& path, const SiteCrs& crs, const std::string& frame_text);
+  // Opens an existing site, checking that it is one of this layout.
+  Site(const std::filesystem::path& path, bool wait_for_lock = false);
+
+  const std::string& name() const { return db_.name(); }
+  Database& database() { return db_; }
+
+  // --- Transactions --------------------------------------------------------
+  void begin_edit();  // The write lock, or SiteError::Kind::locked.
+  void begin_read();
+  void commit();
+  void rollback();  // Never throws.
+
+  // --- What is stored ------------------------------------------------------
+  SiteState state();
+  void set_state(const SiteState& state);
+  std::string frame_text();
+  SiteCrs crs();
+  std::size_t point_count();
+  std::size_t largest_point_fid();  // 0 when there are no points.
+  std::size_t triangle_count();
+  // Calls `each` for every point, in fid order.
+  void read_points(const std::function<void(std::int64_t fid, const std::string& id, const PointState&)>& each);
+
+  // --- The layers ----------------------------------------------------------
+  std::int64_t insert_point(const std::string& id, const PointState& point);
+  void update_point(std::int64_t fid, const PointState& point);
+  void delete_point(std::int64_t fid);
+  // corners: point fids counter-clockwise with their coordinates.
+  void insert_triangle(std::array<std::int64_t, 3> fids, const std::array<Point3, 3>& corners);
+  void delete_triangle(std::array<std::int64_t, 3> fids);
+  void delete_all_triangles();
+  void index_layers();
+
+  // --- History -------------------------------------------------------------
+  void append_version(const VersionRecord& record, const std::vector<PointChange>& changes);
+  std::vector<VersionRecord> versions();
+  std::optional<VersionRecord> version(std::uint64_t v);
+  std::vector<PointChange> changes_of(std::uint64_t version);
+  void delete_versions_after(std::uint64_t version);
+  // Sets the last_change of both layers (gpkg_contents) to now.
+  void touch_contents();
+
+ private:
+  void check_layout();
+  Statement& cached(int slot, const char* sql);
+
+  Database db_;
+  std::int32_t srs_id_ = -1;
+  std::vector<std::optional<Statement>> statements_;
+};
+
+// The time now as GeoPackage writes it: "2026-12-16T13:45:00.000Z".
+std::string utc_now();
+
+}  // namespace tin::session
