@@ -459,8 +459,8 @@ Sign orient2d(const Point2& a, const Point2& b, const Point2& c) {
   const double detsum = std::fabs(left) + std::fabs(right);
   const double errbound = kCcwErrBoundA * detsum;
   const bool underflow_possible =
-      tiny(acx, kOrientTinyDifference) | tiny(bcx, kOrientTinyDifference) |
-      tiny(acy, kOrientTinyDifference) | tiny(bcy, kOrientTinyDifference);
+      tiny(acx, kOrientTinyDifference) || tiny(bcx, kOrientTinyDifference) ||
+      tiny(acy, kOrientTinyDifference) || tiny(bcy, kOrientTinyDifference);
   if (std::fabs(det) > errbound && !underflow_possible) return sign_of(det);
   return orient2d_adaptive(a, b, c, detsum);
 }
@@ -492,9 +492,9 @@ Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
   const double errbound = kIccErrBoundA * permanent;
   const bool underflow_possible =
-      tiny(adx, kIncircleTinyDifference) | tiny(bdx, kIncircleTinyDifference) |
-      tiny(cdx, kIncircleTinyDifference) | tiny(ady, kIncircleTinyDifference) |
-      tiny(bdy, kIncircleTinyDifference) | tiny(cdy, kIncircleTinyDifference);
+      tiny(adx, kIncircleTinyDifference) || tiny(bdx, kIncircleTinyDifference) ||
+      tiny(cdx, kIncircleTinyDifference) || tiny(ady, kIncircleTinyDifference) ||
+      tiny(bdy, kIncircleTinyDifference) || tiny(cdy, kIncircleTinyDifference);
   if (std::fabs(det) > errbound && !underflow_possible) return sign_of(det);
   return incircle_adaptive(a, b, c, d, permanent);
 }

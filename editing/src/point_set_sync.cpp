@@ -106,7 +106,29 @@ SyncReport PointSetSync::sync(std::span<const KeyedPoint> points) {
     }
   };
   std::size_t i = 0, j = 0;
-  for (; i < points.size() && j < last_.size() && points[i].key == last_[j].key; ++i, ++j) compare(points[i], last_[j]);
+  // A single edit in place keeps the walk going: one key replaced by another
+  // (a point identified by its coordinates moved), one point inserted, one
+  // removed. Anything else ends the walk; the rest is matched by key.
+  // (A key paired off as gone here and appearing later is removed and added
+  // again: the same TIN, one edit more.)
+  auto same = [&](std::size_t a, std::size_t b) {
+    return a < points.size() && b < last_.size() && points[a].key == last_[b].key;
+  };
+  while (i < points.size() && j < last_.size()) {
+    if (same(i, j)) {
+      compare(points[i], last_[j]);
+      ++i, ++j;
+    } else if (same(i + 1, j + 1)) {
+      appeared.push_back(&points[i++]);
+      gone.push_back(&last_[j++]);
+    } else if (same(i + 1, j)) {
+      appeared.push_back(&points[i++]);
+    } else if (same(i, j + 1)) {
+      gone.push_back(&last_[j++]);
+    } else {
+      break;
+    }
+  }
   if (i < points.size() || j < last_.size()) {
     std::unordered_map<std::string_view, std::size_t> rest;
     rest.reserve(last_.size() - j);

@@ -56,7 +56,10 @@ class LasParser {
     if (table_.empty()) {
       if (options_.classes.empty() || point_count_ == 0) throw ParseError(name_, 0, "no points in input");
       std::string classes;
-      for (std::uint8_t c : options_.classes) classes += (classes.empty() ? "" : ",") + std::to_string(c);
+      for (std::uint8_t c : options_.classes) {
+        if (!classes.empty()) classes += ',';
+        classes += std::to_string(c);
+      }
       throw ParseError(name_, 0, "no points of class " + classes + " in input (" + std::to_string(point_count_) +
                                      " points read)");
     }

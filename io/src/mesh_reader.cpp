@@ -418,7 +418,10 @@ Mesh Parser::ply_binary(const std::vector<PlyElement>& elements, const PlyElemen
           continue;
         }
         const double n = body.value(property.count_type, truncated);
-        if (!(n >= 0) || n != std::floor(n)) body.fail(record_start, "invalid list length " + std::to_string(n));
+        // A float count beyond 2^32 would overflow the conversion below (found
+        // by fuzz_ply); no list of this reader is that long.
+        if (!(n >= 0) || n != std::floor(n) || n > 4294967295.0)
+          body.fail(record_start, "invalid list length " + std::to_string(n));
         if (is_face && p == index_slot && n != 3)
           body.fail(record_start, "face with " + std::to_string(static_cast<std::uint64_t>(n)) +
                                       " vertices; only triangles are supported");

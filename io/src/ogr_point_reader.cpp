@@ -61,8 +61,10 @@ class LayerReader {
     const int index = OGR_FD_GetFieldIndex(defn, wanted.c_str());
     if (index >= 0) return index;
     std::string fields;
-    for (int k = 0; k < OGR_FD_GetFieldCount(defn); ++k)
-      fields += (k ? ", " : "") + std::string(OGR_Fld_GetNameRef(OGR_FD_GetFieldDefn(defn, k)));
+    for (int k = 0; k < OGR_FD_GetFieldCount(defn); ++k) {
+      if (k) fields += ", ";
+      fields += OGR_Fld_GetNameRef(OGR_FD_GetFieldDefn(defn, k));
+    }
     throw ParseError(name_, 0, "layer " + detail::quote(layer_name_) + " has no field " + detail::quote(wanted) +
                                    " (fields: " + (fields.empty() ? "none" : fields) + ")");
   }
