@@ -126,7 +126,7 @@
       </IntVectorProperty>
 
       <DoubleVectorProperty name="RebuildFraction" command="SetRebuildFraction"
-                            number_of_elements="1" default_values="0.1">
+                            number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           A changed input with more edits than this fraction of its points is rebuilt rather than

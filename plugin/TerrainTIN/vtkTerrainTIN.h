@@ -158,7 +158,7 @@ public:
   ///@{
   /**
    * A changed input with more edits than this fraction of its points is
-   * rebuilt instead of edited (default 0.1; see bench/README.md for the
+   * rebuilt instead of edited (default 0.05; see bench/README.md for the
    * measured crossover). A rebuild starts the history afresh.
    */
   vtkSetClampMacro(RebuildFraction, double, 0.0, 1.0);
@@ -249,7 +249,7 @@ private:
   int CoordinateSystem = PROJECTED;
   std::string UTMZone;
   int OutputCoordinates = ORIGINAL;
-  double RebuildFraction = 0.1;
+  double RebuildFraction = 0.05;
   bool ComputeSlopeAspect = true;
   vtkIdType MaxVersions = 100000;
   std::string EditScript;
