@@ -41,6 +41,7 @@ using tin::io::testing::parse_error_of;
 using tin::io::testing::TempDir;
 using tin::io::testing::expect_bit_identical;
 using tin::io::testing::tricky_mesh;
+using tin::io::testing::write_error_of;
 
 namespace {
 
@@ -95,18 +96,6 @@ std::string point_error(const std::string& text) {
   return "<no exception>";
 }
 
-
-template <class F>
-std::string write_error_of(F&& f) {
-  try {
-    f();
-  } catch (const WriteError& e) {
-    return e.what();
-  } catch (...) {
-    return "<other exception>";
-  }
-  return "<no exception>";
-}
 
 std::string mesh_error(const std::string& text, MeshFormat format) {
   return parse_error_of([&] { parse_mesh(text, format, "m"); });

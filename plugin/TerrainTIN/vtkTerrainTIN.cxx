@@ -793,43 +793,62 @@ bool OnOtherRank()
 
 bool vtkTerrainTIN::AddPoint(const char* id, double x, double y, double z)
 {
+  return this->EditPoint(/*add=*/true, id, x, y, z);
+}
+
+bool vtkTerrainTIN::MovePoint(const char* id, double x, double y, double z)
+{
+  return this->EditPoint(/*add=*/false, id, x, y, z);
+}
+
+// AddPoint and MovePoint: the point gets a new row and goes into the TIN
+// in its working coordinates, as one version.
+bool vtkTerrainTIN::EditPoint(bool add, const char* id, double x, double y, double z)
+{
   if (OnOtherRank())
   {
     return true; // Rank 0 holds the TIN.
   }
+  const char* verb = add ? "AddPoint" : "MovePoint";
   Internals& in = *this->Internal;
   if (!in.Built())
   {
-    vtkErrorMacro("AddPoint: there is no TIN yet; update the filter once first");
+    vtkErrorMacro(<< verb << ": there is no TIN yet; update the filter once first");
     return false;
   }
   if (!id || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
   {
-    vtkErrorMacro("AddPoint: an id and finite coordinates are needed");
+    vtkErrorMacro(<< verb << ": an id and finite coordinates are needed");
     return false;
   }
-  if (!in.Tin->vertex_of(tin::editing::PointKey(id)).is_none())
+  const bool known = !in.Tin->vertex_of(tin::editing::PointKey(id)).is_none();
+  if (add && known)
   {
-    vtkErrorMacro("AddPoint: id '" << id << "' is in the TIN already");
+    vtkErrorMacro(<< verb << ": id '" << id << "' is in the TIN already");
+    return false;
+  }
+  if (!add && !known)
+  {
+    vtkErrorMacro(<< verb << ": no point with id '" << id << "' in the TIN");
     return false;
   }
   KeyedPoint point{ id, {}, 0.0, 0 };
   std::string problem;
   if (!in.ToWorking(x, y, z, point, problem))
   {
-    vtkErrorMacro("AddPoint: " << problem);
+    vtkErrorMacro(<< verb << ": " << problem);
     return false;
   }
   point.row = static_cast<std::uint64_t>(
     in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName));
-  const auto result = in.Tin->add(point);
+  const auto result = add ? in.Tin->add(point) : in.Tin->move(point);
   if (!result)
   {
-    vtkErrorMacro("AddPoint: the point (" << x << ", " << y << ") is in the TIN already as id '"
-                                          << result.other_key << "'");
+    vtkErrorMacro(<< verb << ": the point (" << x << ", " << y << ") is in the TIN already as id '"
+                  << result.other_key << "'");
     return false;
   }
-  in.LastOperation = "add";
+  in.LastOperation = add ? "add" : "move";
   this->Modified();
   return true;
 }
@@ -847,44 +866,6 @@ bool vtkTerrainTIN::RemovePoint(const char* id)
     return false;
   }
   in.LastOperation = "remove";
-  this->Modified();
-  return true;
-}
-
-bool vtkTerrainTIN::MovePoint(const char* id, double x, double y, double z)
-{
-  if (OnOtherRank())
-  {
-    return true;
-  }
-  Internals& in = *this->Internal;
-  if (!in.Built() || !id || in.Tin->vertex_of(id).is_none())
-  {
-    vtkErrorMacro("MovePoint: no point with id '" << (id ? id : "") << "' in the TIN");
-    return false;
-  }
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-  {
-    vtkErrorMacro("MovePoint: the coordinates must be finite");
-    return false;
-  }
-  KeyedPoint point{ id, {}, 0.0, 0 };
-  std::string problem;
-  if (!in.ToWorking(x, y, z, point, problem))
-  {
-    vtkErrorMacro("MovePoint: " << problem);
-    return false;
-  }
-  point.row = static_cast<std::uint64_t>(
-    in.AppendEditedRow(id, x, y, z, this->IdArrayName, this->ElevationArrayName));
-  const auto result = in.Tin->move(point);
-  if (!result)
-  {
-    vtkErrorMacro("MovePoint: the point (" << x << ", " << y << ") is in the TIN already as id '"
-                                           << result.other_key << "'");
-    return false;
-  }
-  in.LastOperation = "move";
   this->Modified();
   return true;
 }

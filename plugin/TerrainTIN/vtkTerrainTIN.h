@@ -236,6 +236,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   void WriteOutput(vtkPolyData* output);
+  bool EditPoint(bool add, const char* id, double x, double y, double z);
 
 private:
   vtkTerrainTIN(const vtkTerrainTIN&) = delete;
