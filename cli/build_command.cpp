@@ -14,6 +14,7 @@
 #include "json_writer.hpp"
 #include "mesh_export.hpp"
 #include "point_input_options.hpp"
+#include "progress.hpp"
 #include "tin/triangulation.hpp"
 #include "tin_io/errors.hpp"
 #include "tin_io/mesh.hpp"
@@ -156,7 +157,10 @@ int build_command(const std::vector<std::string>& raw) {
 
   const auto triangulate_start = Clock::now();
   Triangulation tin(options);
-  const BatchResult batch = tin.insert_batch(xy, points.z, order);
+  Progress progress("triangulate", quiet);
+  const BatchResult batch =
+      tin.insert_batch(xy, points.z, order, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  progress.finish();
   const double triangulate_s = seconds_since(triangulate_start);
 
   // The first point of each vertex; for keep-last and average, the z that

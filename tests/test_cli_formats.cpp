@@ -328,6 +328,10 @@ TEST_F(CliFormats, ProgressBarOnlyOnATerminalAndNotWhenQuiet) {
   EXPECT_EQ(quiet, "");
   const std::string verify = on_terminal("verify " + points.string() + " " + tin.string());
   EXPECT_NE(verify.find("\rverify ["), std::string::npos) << verify;
+  const std::string build = on_terminal("build " + points.string() + " -o " + (dir_ / "c.ply").string());
+  EXPECT_NE(build.find("\rtriangulate [##############################] 100%"), std::string::npos) << build;
+  EXPECT_NE(build.find("tin build: wrote "), std::string::npos) << build;
+  EXPECT_EQ(on_terminal("build " + points.string() + " -o " + (dir_ / "d.ply").string() + " --quiet"), "");
 }
 
 // ---- messages ----------------------------------------------------------------------

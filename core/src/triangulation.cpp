@@ -207,7 +207,7 @@ void Triangulation::relabel_vertex(VertexId from, VertexId to) {
 }
 
 BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::span<const double> z,
-                                        InsertionOrder order) {
+                                        InsertionOrder order, const BatchProgress& progress) {
   assert(z.empty() || z.size() == points.size());
   begin_update();
   if (order == InsertionOrder::automatic)
@@ -248,6 +248,7 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
   BatchResult result;
   result.vertex_of_input.resize(points.size());
   for (std::uint32_t k = 0; k < sequence.size(); ++k) {
+    if (progress && (k & 0xFFFFu) == 0) progress(k, sequence.size());
     const VertexId v(first + k);
     const InsertResult inserted = insert_vertex(v, locate_vertex(v));
     result.vertex_of_input[sequence[k]] = inserted.vertex;
@@ -271,6 +272,7 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
   }
   if (buckets_) buckets_->clear();
   end_update(points.size() - result.duplicates.size());
+  if (progress) progress(sequence.size(), sequence.size());
   return result;
 }
 

@@ -16,7 +16,8 @@ EditableTin::EditableTin(Options options)
   versions_.push_back({tin_.version(), {}});
 }
 
-std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
+std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
+                                           const Triangulation::BatchProgress& progress) {
   tin_ = Triangulation(options_);
   vertex_of_key_.clear();
   key_index_ready_ = false;
@@ -28,7 +29,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points) {
   // Nobody needs the batch's list of changed triangles (observers start
   // from the whole mesh), and sorting it would cost more than the build.
   tin_.set_record_changes(false);
-  const BatchResult batch = tin_.insert_batch(xy, z);
+  const BatchResult batch = tin_.insert_batch(xy, z, InsertionOrder::automatic, progress);
   tin_.set_record_changes(true);
   std::vector<std::size_t> duplicates;
   duplicates.reserve(batch.duplicates.size());

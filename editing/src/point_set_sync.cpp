@@ -22,7 +22,7 @@ SyncReport PointSetSync::rebuild(std::span<const KeyedPoint> points) {
   SyncReport report;
   report.rebuilt = true;
   if (on_rebuild_) on_rebuild_();
-  const std::vector<std::size_t> duplicates = tin_.load(points);
+  const std::vector<std::size_t> duplicates = tin_.load(points, build_progress_);
   waiting_.clear();
   last_.assign(points.begin(), points.end());
   for (std::size_t i : duplicates) waiting_.emplace(points[i].key, Remembered{points[i].xy, points[i].z, points[i].row});

@@ -661,6 +661,10 @@ int vtkTerrainTIN::RequestData(
       in.Sync = std::make_unique<tin::editing::PointSetSync>(*in.Tin, this->RebuildFraction);
       in.Sync->set_row_assigner([&in](const KeyedPoint& p) { return in.AppendInputRow(p.row); });
       in.Sync->set_rebuild_listener([&in] { in.StartRowsFromInput(); });
+      // A build reports its progress between 0.1 (input read) and 0.8.
+      in.Sync->set_build_progress([this](std::size_t done, std::size_t total) {
+        this->UpdateProgress(0.1 + 0.7 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total, 1)));
+      });
       in.Configuration = configuration;
     }
     in.Sync->set_rebuild_fraction(this->RebuildFraction);

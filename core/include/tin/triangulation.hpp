@@ -25,6 +25,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <random>
@@ -155,8 +156,12 @@ class Triangulation {
   // in insertion order (for memory locality); BatchResult::vertex_of_input maps
   // each input point to its vertex. `z` is empty or as long as `points`. All
   // coordinates must be finite.
+  // `progress`, when given, is called now and then with the points inserted
+  // so far and the batch's size (every 2^16 points, and at the end), for a
+  // progress bar; it must not touch the triangulation.
+  using BatchProgress = std::function<void(std::size_t done, std::size_t total)>;
   BatchResult insert_batch(std::span<const Point2> points, std::span<const double> z = {},
-                           InsertionOrder order = InsertionOrder::automatic);
+                           InsertionOrder order = InsertionOrder::automatic, const BatchProgress& progress = {});
 
   // Removes a live vertex, hull vertices included, by the paper's method:
   // the Delaunay triangulation of its star polygon (found in place for small

@@ -62,7 +62,8 @@ class EditableTin {
   // (x, y) repeats an earlier one's are not inserted; their indices in
   // `points` are returned (keep-first). Keys must be unique (a broken
   // contract otherwise: callers check).
-  std::vector<std::size_t> load(std::span<const KeyedPoint> points);
+  // `progress` as for Triangulation::insert_batch.
+  std::vector<std::size_t> load(std::span<const KeyedPoint> points, const Triangulation::BatchProgress& progress = {});
 
   // --- Edits: each is one version -----------------------------------------
   EditResult add(const KeyedPoint& point);

@@ -51,6 +51,8 @@ class PointSetSync {
   // Called just before a sync builds the TIN afresh (the first sync, or one
   // with too many edits): rows then start again as the set's own rows.
   void set_rebuild_listener(std::function<void()> listener) { on_rebuild_ = std::move(listener); }
+  // Told how a build goes (Triangulation::insert_batch's progress).
+  void set_build_progress(Triangulation::BatchProgress progress) { build_progress_ = std::move(progress); }
   void set_rebuild_fraction(double fraction) { rebuild_fraction_ = fraction; }
 
   // Forgets the previous point set: the next sync loads from scratch.
@@ -87,6 +89,7 @@ class PointSetSync {
 
   RowAssigner assign_row_;
   std::function<void()> on_rebuild_;
+  Triangulation::BatchProgress build_progress_;
   EditableTin& tin_;
   double rebuild_fraction_;
   bool synced_ = false;
