@@ -21,6 +21,7 @@
 #include "tin/triangulation.hpp"
 #include "tin_io/geographic_frame.hpp"
 #include "tin_io/mesh_reader.hpp"
+#include "tin_io/number_format.hpp"
 #include "tin_io/point_input.hpp"
 
 namespace {
@@ -137,6 +138,22 @@ class GeographicCli : public ::testing::Test {
           {input_of_vertex[t[0].value()], input_of_vertex[t[1].value()], input_of_vertex[t[2].value()]}));
     for (const Triangle& t : mesh.triangles) actual.insert(canonical(t));
     EXPECT_EQ(actual, expected);
+
+    // And as a user checks it: `tin verify` (CGAL) on the projected points,
+    // here the working plane, against the TIN written in that plane.
+    fs::path plane_tin = output;
+    plane_tin.replace_extension(".plane.ply");
+    const Outcome in_plane = tin("build " + input.string() + " " + options + " --output-coordinates normalized -o " +
+                                 plane_tin.string() + " --quiet");
+    ASSERT_EQ(in_plane.exit_code, 0) << in_plane.err;
+    std::string plane_points;
+    for (std::size_t i = 0; i < plane.size(); ++i)
+      plane_points += tin::io::format_double(plane.x[i]) + " " + tin::io::format_double(plane.y[i]) + " " +
+                      tin::io::format_double(points.z[i]) + "\n";
+    const fs::path plane_xyz = dir_ / "plane.xyz";
+    std::ofstream(plane_xyz) << plane_points;
+    const Outcome verified = tin("verify " + plane_xyz.string() + " " + plane_tin.string());
+    EXPECT_EQ(verified.exit_code, 0) << verified.out << verified.err;
   }
 
   fs::path dir_;
