@@ -215,8 +215,10 @@ int build_command(const std::vector<std::string>& raw) {
   if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
   if (!z_of_vertex.empty())
     for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
-  // The input's point ids, descriptions and CRS, for the formats that hold them.
-  attach_point_attributes(mesh, input_of_vertex, points.id, points.description, points.crs_wkt);
+  // The input's point ids, descriptions and CRS, for the formats that hold
+  // them (copying a million strings for a PLY that drops them costs 0.1 s).
+  if (io::holds_point_attributes(format))
+    attach_point_attributes(mesh, input_of_vertex, points.id, points.description, points.crs_wkt);
   io::write_mesh(output, mesh.view(), format);
   if (fitted) io::write_frame_file(frame_path_for(output), fitted->frame);
   const double write_s = seconds_since(write_start);

@@ -26,6 +26,12 @@ std::optional<MeshFormat> mesh_format_from_path(const std::filesystem::path& pat
 std::optional<MeshFormat> mesh_format_from_name(std::string_view name);
 std::string_view mesh_format_name(MeshFormat format);
 
+// Whether the format keeps per-vertex ids, descriptions and a CRS
+// (LandXML and GeoPackage do; OFF, PLY and OBJ keep coordinates only).
+constexpr bool holds_point_attributes(MeshFormat format) {
+  return format == MeshFormat::landxml || format == MeshFormat::gpkg;
+}
+
 // ".off, .ply, .obj, .xml, .gpkg", for messages.
 std::string_view supported_mesh_extensions();
 // "off, ply, ply-ascii, obj, landxml, gpkg", for messages.
