@@ -45,7 +45,7 @@ class PointSetSync {
   // vertex's row is the point's row in the set.
   using RowAssigner = std::function<std::uint64_t(const KeyedPoint&)>;
 
-  explicit PointSetSync(EditableTin& tin, double rebuild_fraction = 0.1)
+  explicit PointSetSync(EditableTin& tin, double rebuild_fraction = 0.05)
       : tin_(tin), rebuild_fraction_(rebuild_fraction) {}
   void set_row_assigner(RowAssigner assigner) { assign_row_ = std::move(assigner); }
   // Called just before a sync builds the TIN afresh (the first sync, or one
@@ -99,7 +99,8 @@ class PointSetSync {
   // duplicate needs to know who holds a place.
   std::span<const KeyedPoint> current_;
   std::unordered_map<std::string_view, std::size_t> current_index_;
-  std::unordered_map<PointKey, Remembered, PointKeyHash> waiting_;  // Its keys that are not in the TIN.
+  // The set's points that are not in the TIN (keep-first duplicates), by key.
+  std::unordered_map<PointKey, Remembered, PointKeyHash> waiting_;
 };
 
 }  // namespace tin::editing
