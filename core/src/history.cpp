@@ -12,6 +12,11 @@
 
 namespace tin {
 
+void Triangulation::reset_history(std::size_t max_versions) {
+  options_.max_versions = max_versions;
+  journal_ = std::make_unique<Journal>(max_versions);
+}
+
 std::uint64_t Triangulation::version() const { return journal_->current(); }
 std::uint64_t Triangulation::oldest_version() const { return journal_->oldest(); }
 std::uint64_t Triangulation::newest_version() const { return journal_->newest(); }

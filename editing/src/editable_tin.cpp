@@ -18,7 +18,13 @@ EditableTin::EditableTin(Options options)
 
 std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
                                            const Triangulation::BatchProgress& progress) {
-  tin_ = Triangulation(options_);
+  // The load is version 0: nothing before it can be restored, so it is
+  // built without a journal (which would record some 9n changes) and
+  // without change lists (observers start from the whole mesh).
+  Options unjournaled = options_;
+  unjournaled.max_versions = 0;
+  unjournaled.record_changes = false;
+  tin_ = Triangulation(unjournaled);
   vertex_of_key_.clear();
   key_index_ready_ = false;
   key_of_vertex_.clear();
@@ -26,11 +32,9 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   std::vector<Point2> xy(points.size());
   std::vector<double> z(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) xy[i] = points[i].xy, z[i] = points[i].z;
-  // Nobody needs the batch's list of changed triangles (observers start
-  // from the whole mesh), and sorting it would cost more than the build.
-  tin_.set_record_changes(false);
   const BatchResult batch = tin_.insert_batch(xy, z, InsertionOrder::automatic, progress);
   tin_.set_record_changes(true);
+  tin_.reset_history(options_.max_versions);
   std::vector<std::size_t> duplicates;
   duplicates.reserve(batch.duplicates.size());
   for (const DuplicatePoint& d : batch.duplicates) duplicates.push_back(d.input_index);

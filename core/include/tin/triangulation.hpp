@@ -226,6 +226,11 @@ class Triangulation {
     options_.record_changes = record;
     last_update_ = {};
   }
+  // Starts the history afresh between updates: the current TIN becomes
+  // version 0, the only one restore() can reach, and at most `max_versions`
+  // are kept from now on (Options::max_versions). A bulk load that nobody
+  // will undo is built without a journal and then given one.
+  void reset_history(std::size_t max_versions);
   MemoryUsage memory_usage() const;
 
   // Checks topology (neighbour symmetry, counter-clockwise orientation, the
