@@ -212,9 +212,13 @@ TEST(TerrainTINFilter, EditingAPIWithUndoRedoAndRestore) {
   const vtkIdType start = filter->GetVersion();
 
   ASSERT_TRUE(filter->AddPoint("new", 500.5, 500.25, 7));
+  filter->Update();
+  EXPECT_EQ(field(filter->GetOutput(), "TIN_LastAdded"), 1);
+  EXPECT_EQ(field(filter->GetOutput(), "TIN_LastRebuilt"), 0);
   ASSERT_TRUE(filter->RemovePoint("17"));
   ASSERT_TRUE(filter->MovePoint("18", 1.5, 2.5, 3));
   filter->Update();
+  EXPECT_EQ(field(filter->GetOutput(), "TIN_LastMoved"), 1);
   auto edited = points;
   edited.push_back({500.5, 500.25, 7});
   edited[18] = {1.5, 2.5, 3};

@@ -160,6 +160,16 @@ struct vtkTerrainTIN::Internals
 
   bool Built() const { return this->Tin != nullptr; }
 
+  // What the last update did, for the TIN_Last* statistics.
+  void Record(const char* operation, std::size_t added, std::size_t removed, std::size_t moved)
+  {
+    this->LastOperation = operation;
+    this->LastSync = tin::editing::SyncReport{};
+    this->LastSync.added = added;
+    this->LastSync.removed = removed;
+    this->LastSync.moved = moved;
+  }
+
   // A row's coordinates: the input's own, or mapped into the output space.
   void OutputPoint(const double original[3], double row[3]) const
   {
@@ -716,11 +726,12 @@ int vtkTerrainTIN::RequestData(
             c.x = working.xy.x, c.y = working.xy.y, c.z = working.z;
           }
         }
-        tin::editing::apply_edit_script(*in.Tin, commands, [&](const tin::editing::EditCommand& c) {
-          return static_cast<std::uint64_t>(in.AppendEditedRow(
-            c.id, c.original[0], c.original[1], c.original[2], this->IdArrayName, this->ElevationArrayName));
-        });
-        in.LastOperation = "script";
+        const auto counts =
+          tin::editing::apply_edit_script(*in.Tin, commands, [&](const tin::editing::EditCommand& c) {
+            return static_cast<std::uint64_t>(in.AppendEditedRow(
+              c.id, c.original[0], c.original[1], c.original[2], this->IdArrayName, this->ElevationArrayName));
+          });
+        in.Record("script", counts.adds, counts.removes, counts.moves);
       }
       catch (const tin::editing::EditScriptError&)
       {
@@ -852,7 +863,7 @@ bool vtkTerrainTIN::EditPoint(bool add, const char* id, double x, double y, doub
                   << result.other_key << "'");
     return false;
   }
-  in.LastOperation = add ? "add" : "move";
+  in.Record(add ? "add" : "move", add ? 1 : 0, 0, add ? 0 : 1);
   this->Modified();
   return true;
 }
@@ -869,7 +880,7 @@ bool vtkTerrainTIN::RemovePoint(const char* id)
     vtkErrorMacro("RemovePoint: no point with id '" << (id ? id : "") << "' in the TIN");
     return false;
   }
-  in.LastOperation = "remove";
+  in.Record("remove", 0, 1, 0);
   this->Modified();
   return true;
 }
@@ -888,7 +899,7 @@ bool vtkTerrainTIN::RestoreVersion(vtkIdType version)
                                              << this->GetNewestVersion() << ")");
     return false;
   }
-  in.LastOperation = "restore";
+  in.Record("restore", 0, 0, 0);
   this->Modified();
   return true;
 }
