@@ -11,6 +11,7 @@ add_library(tin_core
   src/history.cpp
   src/point_location.cpp
   src/validation.cpp
+  src/stored_slots.cpp
 )
 target_include_directories(tin_core
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include

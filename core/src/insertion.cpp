@@ -26,6 +26,7 @@ TriangleId Triangulation::make_triangle(VertexId a, VertexId b, VertexId c) {
     t = TriangleId(static_cast<std::uint32_t>(triangles_.size()));
     triangles_.push_back({{a, b, c}, {TriangleId::none(), TriangleId::none(), TriangleId::none()}});
   }
+  if (watch_slots_) written_slots_.push_back(t);
   ++stats_.triangles_created;
   ++changes_in_update_;
   last_triangle_ = t;  // Every primitive ends by making a triangle, so this one is alive after it.
@@ -47,6 +48,7 @@ void Triangulation::release_triangle(TriangleId t) {
     destroyed_in_update_.push_back(t);
   triangles_[t.value()].vertices[0] = VertexId::none();
   free_triangles_.push_back(t);
+  if (watch_slots_) written_slots_.push_back(t);
 }
 
 // Points the neighbour `outer` (if any) that faced `old` at `replacement`.

@@ -200,6 +200,7 @@ void Triangulation::relabel_vertex(VertexId from, VertexId to) {
     auto& v = triangles_[t.value()].vertices;
     const int k = v[0] == from ? 0 : (v[1] == from ? 1 : 2);
     v[k] = to;
+    if (watch_slots_) written_slots_.push_back(t);
     t = triangles_[t.value()].neighbours[(k + 1) % 3];  // The next triangle counter-clockwise around the vertex.
   } while (t != start);
   vertex_triangle_[to.value()] = start;
