@@ -110,6 +110,103 @@ TEST(EditableTin, RandomEditsUndoAndRestoreMatchFreshBuilds) {
   }
 }
 
+// The keys of an adopted TIN as a store would answer them: what they were at adoption.
+class MapDirectory : public KeyDirectory {
+ public:
+  explicit MapDirectory(const EditableTin& tin) {
+    const Triangulation& t = tin.triangulation();
+    for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+      if (t.is_live(VertexId(v))) {
+        vertex_of_key_[tin.key_of(VertexId(v)).str()] = VertexId(v);
+        key_of_vertex_[v] = tin.key_of(VertexId(v));
+        row_of_vertex_[v] = tin.row_of(VertexId(v));
+      }
+  }
+  VertexId vertex_of(const PointKey& key) const override {
+    ++lookups;
+    const auto it = vertex_of_key_.find(key.str());
+    return it == vertex_of_key_.end() ? VertexId::none() : it->second;
+  }
+  PointKey key_of(VertexId v) const override { return key_of_vertex_.at(v.value()); }
+  std::uint64_t row_of(VertexId v) const override { return row_of_vertex_.at(v.value()); }
+  mutable std::size_t lookups = 0;
+
+ private:
+  std::map<std::string, VertexId> vertex_of_key_;
+  std::map<std::uint32_t, PointKey> key_of_vertex_;
+  std::map<std::uint32_t, std::uint64_t> row_of_vertex_;
+};
+
+// The stored slots of a triangulation, opened again (what a site file does).
+Triangulation reopened(const Triangulation& t, Options options) {
+  std::vector<Point2> points;
+  std::vector<double> z;
+  std::vector<std::array<VertexId, 3>> corners;
+  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v) points.push_back(t.point(VertexId(v))), z.push_back(t.elevation(VertexId(v)));
+  for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s) {
+    const TriangleId id(s);
+    corners.push_back(t.is_live(id) ? std::array{t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)}
+                                    : std::array{VertexId::none(), VertexId::none(), VertexId::none()});
+  }
+  std::string problem;
+  std::optional<Triangulation> opened = Triangulation::open_slots(options, points, z, corners, &problem);
+  EXPECT_TRUE(opened) << problem;
+  return std::move(*opened);
+}
+
+TEST(EditableTin, AnAdoptedTinEditsLikeTheLoadedOne) {
+  std::mt19937_64 random(23);
+  std::vector<KeyedPoint> start;
+  for (int k = 0; k < 60; ++k) start.push_back({"s" + std::to_string(k), lattice_point(random), double(k), std::uint64_t(k)});
+  const Options options{.locate = LocateMethod::walk, .seed = 3};
+  EditableTin loaded(options);
+  loaded.load(start);
+  const MapDirectory directory(loaded);
+  EditableTin adopted(options);
+  MeshMirror mirror;
+  adopted.set_update_observer(&MeshMirror::follow, &mirror);
+  adopted.adopt(reopened(loaded.triangulation(), options), directory);
+  EXPECT_EQ(directory.lookups, 0u);  // Adopting asks for no key.
+  std::vector<std::string> keys;
+  for (const KeyedPoint& p : start) keys.push_back(p.key.str());
+  for (int step = 0; step < 300; ++step) {
+    const int action = std::uniform_int_distribution<int>(0, 9)(random);
+    const std::string key = keys[std::uniform_int_distribution<std::size_t>(0, keys.size() - 1)(random)];
+    if (action < 3) {
+      const std::string fresh = "n" + std::to_string(step);
+      keys.push_back(fresh);
+      const Point2 p = lattice_point(random);
+      ASSERT_EQ(loaded.add({fresh, p, 1.0, 100u + step}).status, adopted.add({fresh, p, 1.0, 100u + step}).status);
+    } else if (action < 5) {
+      ASSERT_EQ(loaded.remove(key).status, adopted.remove(key).status);
+    } else if (action < 7) {
+      const Point2 p = lattice_point(random);
+      const EditResult a = loaded.move({key, p, 2.0, 7}), b = adopted.move({key, p, 2.0, 7});
+      ASSERT_EQ(a.status, b.status);
+      if (a.status == EditStatus::point_exists) {
+        ASSERT_EQ(a.other_key, b.other_key);
+      }
+    } else if (action < 9) {
+      ASSERT_EQ(loaded.undo(), adopted.undo());
+    } else {
+      ASSERT_EQ(loaded.redo(), adopted.redo());
+    }
+    ASSERT_EQ(loaded.version(), adopted.version());
+    ASSERT_EQ(triangles_of(loaded.triangulation()), triangles_of(adopted.triangulation())) << "step " << step;
+    ASSERT_EQ(triangles_of(adopted.triangulation(), mirror), triangles_of(adopted.triangulation()));
+    for (const std::string& k : keys) {
+      const VertexId a = loaded.vertex_of(k), b = adopted.vertex_of(k);
+      ASSERT_EQ(a.is_none(), b.is_none()) << k << " at step " << step;
+      if (a.is_none()) continue;
+      ASSERT_EQ(loaded.triangulation().point(a), adopted.triangulation().point(b));
+      ASSERT_EQ(loaded.triangulation().elevation(a), adopted.triangulation().elevation(b));
+      ASSERT_EQ(adopted.key_of(b).str(), k);
+      ASSERT_EQ(loaded.row_of(a), adopted.row_of(b));
+    }
+  }
+  EXPECT_TRUE(adopted.triangulation().validate().ok);
+}
+
 TEST(EditableTin, MoveIsOneVersionAndUndoBringsTheOldPointBack) {
   EditableTin tin;
   tin.add({"a", {0, 0}, 1, 0});

@@ -27,6 +27,8 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   tin_ = Triangulation(unjournaled);
   vertex_of_key_.clear();
   key_index_ready_ = false;
+  directory_ = nullptr;
+  named_from_ = 0;
   key_of_vertex_.clear();
   row_of_vertex_.clear();
   std::vector<Point2> xy(points.size());
@@ -53,35 +55,57 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   return duplicates;
 }
 
+void EditableTin::adopt(Triangulation tin, const KeyDirectory& directory) {
+  tin_ = std::move(tin);
+  tin_.set_record_changes(true);
+  tin_.reset_history(options_.max_versions);
+  vertex_of_key_.clear();
+  key_index_ready_ = true;
+  directory_ = &directory;
+  named_from_ = static_cast<std::uint32_t>(tin_.vertex_slot_count());
+  key_of_vertex_.clear();
+  row_of_vertex_.clear();
+  versions_.clear();
+  versions_.push_back({tin_.version(), {}});
+  first_version_ = 0;
+  current_ = 0;
+  batch_depth_ = 0;
+  notify(/*rebuilt=*/true);
+}
+
 void EditableTin::name_vertex(VertexId v, const KeyedPoint& point) {
-  if (key_of_vertex_.size() <= v.value()) {
-    key_of_vertex_.resize(v.value() + 1);
-    row_of_vertex_.resize(v.value() + 1);
+  // Handles before named_from_ are the directory's: an insertion never reuses one.
+  assert(v.value() >= named_from_);
+  const std::size_t k = v.value() - named_from_;
+  if (key_of_vertex_.size() <= k) {
+    key_of_vertex_.resize(k + 1);
+    row_of_vertex_.resize(k + 1);
   }
-  key_of_vertex_[v.value()] = point.key;
-  row_of_vertex_[v.value()] = point.row;
+  key_of_vertex_[k] = point.key;
+  row_of_vertex_[k] = point.row;
 }
 
 void EditableTin::ensure_key_index() const {
   if (key_index_ready_) return;
   vertex_of_key_.reserve(tin_.vertex_count());
-  for (std::uint32_t v = 0; v < key_of_vertex_.size(); ++v)
-    if (tin_.is_live(VertexId(v))) vertex_of_key_.emplace(key_of_vertex_[v], VertexId(v));
+  for (std::uint32_t k = 0; k < key_of_vertex_.size(); ++k)
+    if (tin_.is_live(VertexId(named_from_ + k))) vertex_of_key_.emplace(key_of_vertex_[k], VertexId(named_from_ + k));
   key_index_ready_ = true;
 }
 
 VertexId EditableTin::vertex_of(const PointKey& key) const {
   ensure_key_index();
   const auto it = vertex_of_key_.find(key);
-  return it == vertex_of_key_.end() ? VertexId::none() : it->second;
+  if (it != vertex_of_key_.end()) return it->second;
+  return directory_ ? directory_->vertex_of(key) : VertexId::none();
 }
 
 void EditableTin::set_key(const PointKey& key, VertexId v) {
   ensure_key_index();
-  if (v.is_none())
+  if (v.is_none() && !directory_)
     vertex_of_key_.erase(key);
   else
-    vertex_of_key_[key] = v;
+    vertex_of_key_[key] = v;  // Over a directory, none hides the key's point at adoption.
 }
 
 void EditableTin::open_version() {

@@ -51,6 +51,19 @@ struct EditResult {
   explicit operator bool() const { return status == EditStatus::done; }
 };
 
+// Where the keys of an adopted triangulation's vertices are looked up (a
+// survey site's points table and its index): an adopted TIN asks for a key
+// only when an edit names it, so it is edited without reading every key.
+class KeyDirectory {
+ public:
+  virtual ~KeyDirectory() = default;
+  // The vertex the key named when the TIN was adopted (none: no point).
+  virtual VertexId vertex_of(const PointKey& key) const = 0;
+  // The key and the row of a vertex the TIN had when it was adopted.
+  virtual PointKey key_of(VertexId v) const = 0;
+  virtual std::uint64_t row_of(VertexId v) const = 0;
+};
+
 class EditableTin {
  public:
   // `options.max_versions` bounds the core's journal and so the editor's
@@ -64,6 +77,13 @@ class EditableTin {
   // contract otherwise: callers check).
   // `progress` as for Triangulation::insert_batch.
   std::vector<std::size_t> load(std::span<const KeyedPoint> points, const Triangulation::BatchProgress& progress = {});
+
+  // Starts afresh from a triangulation made elsewhere (a site's stored
+  // slots, Triangulation::open_slots), as version 0 with no history. The
+  // keys and rows of its vertices stay in `directory`, asked one key at a
+  // time; it must answer for the state at adoption until the next load() or
+  // adopt(), and outlive the editor until then.
+  void adopt(Triangulation tin, const KeyDirectory& directory);
 
   // --- Edits: each is one version -----------------------------------------
   EditResult add(const KeyedPoint& point);
@@ -90,8 +110,12 @@ class EditableTin {
   std::size_t size() const { return tin_.vertex_count(); }
   // The live vertex the key names, or none.
   VertexId vertex_of(const PointKey& key) const;
-  const PointKey& key_of(VertexId v) const { return key_of_vertex_[v.value()]; }
-  std::uint64_t row_of(VertexId v) const { return row_of_vertex_[v.value()]; }
+  PointKey key_of(VertexId v) const {
+    return v.value() < named_from_ ? directory_->key_of(v) : key_of_vertex_[v.value() - named_from_];
+  }
+  std::uint64_t row_of(VertexId v) const {
+    return v.value() < named_from_ ? directory_->row_of(v) : row_of_vertex_[v.value() - named_from_];
+  }
   // An observer (a MeshMirror) is told of every core update, one by one, so
   // that it can follow an edit made of several: `rebuilt` after a load (the
   // mesh is new: start from it whole; last_update() is empty), else the
@@ -128,10 +152,15 @@ class EditableTin {
   Options options_;  // Before tin_, which is made from it.
   Triangulation tin_;
   // Live vertices by key, built at the first look-up after a load (a batch
-  // build that is never edited by key needs none).
+  // build that is never edited by key needs none). After adopt(), only the
+  // keys edited since, over the directory (none: the key's point is gone).
   mutable std::unordered_map<PointKey, VertexId, PointKeyHash> vertex_of_key_;
   mutable bool key_index_ready_ = true;
-  std::vector<PointKey> key_of_vertex_;  // By handle, kept after removal.
+  const KeyDirectory* directory_ = nullptr;
+  // Keys and rows by handle, kept after removal, from handle named_from_ on
+  // (the ones before are the directory's).
+  std::uint32_t named_from_ = 0;
+  std::vector<PointKey> key_of_vertex_;
   std::vector<std::uint64_t> row_of_vertex_;
   // versions_[k] is editor version first_version_ + k; the changes of
   // versions_[0] are never replayed (it is where the kept history starts).
