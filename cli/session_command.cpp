@@ -148,6 +148,10 @@ int run(const std::string& verb, const std::vector<std::string>& raw) {
   }
 
   session::Session s(site, args.flag("wait"));
+  if (s.upgraded_layout())
+    std::fprintf(stderr, "tin session: %s: upgraded from layout %lld to %lld; the old file is kept as %s\n",
+                 site.c_str(), static_cast<long long>(*s.upgraded_layout()), static_cast<long long>(session::kLayoutVersion),
+                 session::Site::upgrade_backup(site).string().c_str());
   if (verb == "add" || verb == "move") {
     expect_positionals(args, 5, 5, verb == "add" ? "add SITE ID X Y Z" : "move SITE ID X Y Z");
     const session::SurveyPoint point{p[1], number(p[2], "x"), number(p[3], "y"), number(p[4], "z"), args.value("desc")};

@@ -141,15 +141,17 @@ class MapDirectory : public KeyDirectory {
 Triangulation reopened(const Triangulation& t, Options options) {
   std::vector<Point2> points;
   std::vector<double> z;
-  std::vector<std::array<VertexId, 3>> corners;
+  std::vector<Triangulation::TriangleRecord> records;
   for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v) points.push_back(t.point(VertexId(v))), z.push_back(t.elevation(VertexId(v)));
   for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s) {
     const TriangleId id(s);
-    corners.push_back(t.is_live(id) ? std::array{t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)}
-                                    : std::array{VertexId::none(), VertexId::none(), VertexId::none()});
+    if (t.is_live(id))
+      records.push_back({{t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)}, {t.neighbour(id, 0), t.neighbour(id, 1), t.neighbour(id, 2)}});
+    else
+      records.push_back({{VertexId::none(), VertexId::none(), VertexId::none()}, {TriangleId::none(), TriangleId::none(), TriangleId::none()}});
   }
   std::string problem;
-  std::optional<Triangulation> opened = Triangulation::open_slots(options, points, z, corners, &problem);
+  std::optional<Triangulation> opened = Triangulation::open_slots(options, points, z, records, &problem);
   EXPECT_TRUE(opened) << problem;
   return std::move(*opened);
 }

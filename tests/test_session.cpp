@@ -139,7 +139,7 @@ TEST(Session, RandomEditsUndoRedoRestoreAndReopenMatchFreshBuilds) {
   int next_id = 0;
   auto session = std::make_unique<Session>(site);
   for (int step = 0; step < 160; ++step) {
-    if (step % 23 == 0) session = std::make_unique<Session>(site);  // As a new process opens it.
+    if (step % 5 == 0) session = std::make_unique<Session>(site);  // As a new process opens it (the stored slots).
     const int what = std::uniform_int_distribution<int>(0, 9)(random);
     Model next = versions[current];
     std::string label;
@@ -389,7 +389,7 @@ TEST(Site, RefusesWhatIsNotASiteOfThisLayout) {
     sqlite3_exec(db, "UPDATE tin_layout SET layout_version = 0", nullptr, nullptr, nullptr);
     sqlite3_close(db);
   }
-  EXPECT_EQ(open_error(old), old.string() + ": site layout version 0 is not this tin's (1): refusing to read it");
+  EXPECT_EQ(open_error(old), old.string() + ": site layout version 0 is not this tin's (2): refusing to read it");
 
   // Truncated: the header survives, pages are missing.
   const fs::path cut = dir.path / "cut.gpkg";
@@ -413,6 +413,103 @@ TEST(Site, RefusesWhatIsNotASiteOfThisLayout) {
   EXPECT_NE(garbled_message, "(no error)");
 
   EXPECT_THROW(Session::create(old, {&points, "p.txt", std::nullopt, "create"}), SiteError);
+}
+
+void execute_sql(const fs::path& path, const char* sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  char* error = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, &error), SQLITE_OK) << (error ? error : "");
+  sqlite3_free(error);
+  sqlite3_close(db);
+}
+
+std::int64_t query_integer(const fs::path& path, const char* sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, sql, -1, &s, nullptr);
+  const std::int64_t value = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int64(s, 0) : -1;
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return value;
+}
+
+// A site of layout 1 is what this layout is without the slot tables.
+void make_layout_1(const fs::path& path) {
+  execute_sql(path, "DROP TABLE tin_slots; DROP TABLE tin_slot_counts; UPDATE tin_layout SET layout_version = 1");
+}
+
+TEST(Site, ALayout1SiteIsUpgradedAfterACopyIsKept) {
+  TempDir dir("upgrade");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  for (int i = 0; i < 300; ++i) model[std::to_string(i)] = {double(i % 17), double(i / 17) + (i % 4) * 0.5, double(i)};
+  const io::PointTable points = table_of(model);
+  Session::create(site, {&points, "p.txt", std::nullopt, "create"});
+  Session(site).add({"extra", 3.25, 4.75, 9, std::nullopt}, "add extra");
+  model["extra"] = {3.25, 4.75, 9};
+  make_layout_1(site);
+  const fs::path backup = Site::upgrade_backup(site);
+  {
+    Session s(site);
+    EXPECT_EQ(s.info().layout_version, 2);
+    EXPECT_EQ(query_integer(backup, "SELECT layout_version FROM tin_layout"), 1);
+    EXPECT_EQ(query_integer(backup, "SELECT count(*) FROM points"), std::int64_t(model.size()));
+    EXPECT_EQ(query_integer(site, "SELECT count(*) FROM tin_slot_counts"), 0);  // Stored at the next edit.
+    expect_site_holds(site, model, "upgraded, before an edit");
+    s.add({"later", 8.125, 2.5, 1, std::nullopt}, "add later");
+    model["later"] = {8.125, 2.5, 1};
+    EXPECT_EQ(query_integer(site, "SELECT count(*) FROM tin_slot_counts"), 1);
+  }
+  expect_site_holds(site, model, "upgraded, after an edit");
+  Session again(site);  // From the stored slots now.
+  again.remove("extra", "remove extra");
+  model.erase("extra");
+  expect_site_holds(site, model, "reopened from the slots");
+  EXPECT_EQ(again.undo(1).version, 2u);
+  model["extra"] = {3.25, 4.75, 9};
+  expect_site_holds(site, model, "undo across the upgrade");
+
+  // A second upgrade never overwrites a backup.
+  const fs::path other = dir.path / "other.gpkg";
+  Session::create(other, {&points, "p.txt", std::nullopt, "create"});
+  make_layout_1(other);
+  std::ofstream(Site::upgrade_backup(other)) << "keep me";
+  EXPECT_EQ(open_error(other), other.string() + ": cannot upgrade the site from layout 1: the backup " +
+                                   Site::upgrade_backup(other).string() + " exists already");
+}
+
+TEST(Site, StoredSlotsThatAreNotATinAreRefused) {
+  TempDir dir("slots");
+  Model model;
+  for (int i = 0; i < 3000; ++i) model[std::to_string(i)] = {double(i % 61) + (i % 7) * 0.125, double(i / 61), double(i)};
+  const io::PointTable points = table_of(model);
+  auto site_with = [&](const std::string& name, const char* sql) {
+    const fs::path site = dir.path / name;
+    Session::create(site, {&points, "p.txt", std::nullopt, "create"});
+    execute_sql(site, sql);
+    return site;
+  };
+  // The first triangle page: its slots are 1024 in a whole page.
+  const fs::path short_page = site_with("short.gpkg", "UPDATE tin_slots SET data = substr(data, 1, 100) WHERE id = 4294967296");
+  EXPECT_EQ(open_error(short_page), short_page.string() +
+                                        ": the file is corrupt (its stored TIN: page 0 of the triangle slots is missing or misshapen)");
+  const fs::path missing = site_with("missing.gpkg", "DELETE FROM tin_slots WHERE id = 4294967297");
+  EXPECT_EQ(open_error(missing), missing.string() +
+                                     ": the file is corrupt (its stored TIN: page 2 of the triangle slots is missing or misshapen)");
+  // Slot 0's first two corners swapped: clockwise.
+  const fs::path flipped = site_with(
+      "flipped.gpkg",
+      "UPDATE tin_slots SET data = substr(data, 5, 4) || substr(data, 1, 4) || substr(data, 9) WHERE id = 4294967296");
+  const std::string message = open_error(flipped);
+  EXPECT_EQ(message.rfind(flipped.string() + ": the file is corrupt (its stored TIN: triangle slot ", 0), 0u) << message;
+  const fs::path counts = site_with("counts.gpkg", "UPDATE tin_slot_counts SET triangle_slots = triangle_slots + 5000");
+  // The last page is shorter than the count says.
+  EXPECT_EQ(open_error(counts), counts.string() +
+                                    ": the file is corrupt (its stored TIN: page 5 of the triangle slots is missing or misshapen)");
+  const fs::path cut = site_with("cut.gpkg", "DELETE FROM tin_slots WHERE id >= 4294967301");
+  EXPECT_EQ(open_error(cut), cut.string() + ": the file is corrupt (its stored TIN: triangle slot pages are missing)");
 }
 
 TEST(Site, ACreateIgnoresTheWalOfADeletedSite) {

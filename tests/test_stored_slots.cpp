@@ -13,35 +13,43 @@ namespace tin {
 namespace {
 
 // What a store keeps: per vertex slot the point and elevation, per triangle
-// slot the corners (three none for a dead slot).
+// slot its record (corners and neighbours; none throughout for a dead slot).
 struct Slots {
+  using Record = Triangulation::TriangleRecord;
   std::vector<Point2> points;
   std::vector<double> elevations;
-  std::vector<std::array<VertexId, 3>> corners;
+  std::vector<Record> records;
 
-  static std::array<VertexId, 3> corners_of(const Triangulation& t, std::uint32_t s) {
+  static Record dead() {
+    return {{VertexId::none(), VertexId::none(), VertexId::none()}, {TriangleId::none(), TriangleId::none(), TriangleId::none()}};
+  }
+  static Record record_of(const Triangulation& t, std::uint32_t s) {
     const TriangleId id(s);
-    if (!t.is_live(id)) return {VertexId::none(), VertexId::none(), VertexId::none()};
-    return {t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)};
+    if (!t.is_live(id)) return dead();
+    return {{t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)}, {t.neighbour(id, 0), t.neighbour(id, 1), t.neighbour(id, 2)}};
   }
   static Slots of(const Triangulation& t) {
     Slots slots;
     for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
       slots.points.push_back(t.point(VertexId(v))), slots.elevations.push_back(t.elevation(VertexId(v)));
-    for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s) slots.corners.push_back(corners_of(t, s));
+    for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s) slots.records.push_back(record_of(t, s));
     return slots;
   }
   // What a store that writes only appended vertex slots and watched triangle slots does.
   void follow(Triangulation& t) {
     for (std::uint32_t v = std::uint32_t(points.size()); v < t.vertex_slot_count(); ++v)
       points.push_back(t.point(VertexId(v))), elevations.push_back(t.elevation(VertexId(v)));
-    corners.resize(t.triangle_slot_count(), {VertexId::none(), VertexId::none(), VertexId::none()});
-    for (TriangleId s : t.take_written_slots()) corners[s.value()] = corners_of(t, s.value());
+    records.resize(t.triangle_slot_count(), dead());
+    for (TriangleId s : t.take_written_slots()) records[s.value()] = record_of(t, s.value());
   }
   std::optional<Triangulation> open(Options options, std::string* problem = nullptr) const {
-    return Triangulation::open_slots(options, points, elevations, corners, problem);
+    return Triangulation::open_slots(options, points, elevations, records, problem);
   }
 };
+
+bool same_record(const Triangulation::TriangleRecord& a, const Triangulation::TriangleRecord& b) {
+  return a.vertices == b.vertices && a.neighbours == b.neighbours;
+}
 
 Options with(LocateMethod method) {
   Options options;
@@ -109,7 +117,7 @@ TEST_P(StoredSlots, OpensTheSameTriangulationAndEditsAlike) {
     expect_same(original, *opened);
     ASSERT_EQ(opened->triangle_slot_count(), original.triangle_slot_count());
     for (std::uint32_t s = 0; s < original.triangle_slot_count(); ++s)
-      ASSERT_EQ(Slots::corners_of(*opened, s), Slots::corners_of(original, s)) << "slot " << s;
+      ASSERT_TRUE(same_record(Slots::record_of(*opened, s), Slots::record_of(original, s))) << "slot " << s;
     EXPECT_EQ(opened->version(), 0u);
     EXPECT_EQ(opened->oldest_version(), 0u);
 
@@ -144,7 +152,9 @@ TEST_P(StoredSlots, AStoreOfTheWatchedSlotsStaysAnExactCopy) {
     }
     store.follow(tin);
     const Slots exact = Slots::of(tin);
-    ASSERT_EQ(store.corners, exact.corners) << "round " << round;
+    ASSERT_EQ(store.records.size(), exact.records.size());
+    for (std::size_t s = 0; s < exact.records.size(); ++s)
+      ASSERT_TRUE(same_record(store.records[s], exact.records[s])) << "round " << round << ", slot " << s;
     ASSERT_EQ(store.points.size(), exact.points.size());
   }
   std::optional<Triangulation> opened = store.open(with(GetParam()));
@@ -182,23 +192,36 @@ TEST(StoredSlots, RefusesSlotsThatAreNotATriangulation) {
   };
   {
     Slots s = good;
-    std::swap(s.corners[finite][0], s.corners[finite][1]);
+    std::swap(s.records[finite].vertices[0], s.records[finite].vertices[1]);
     EXPECT_EQ(refused(s), "triangle slot " + std::to_string(finite) + " is not counter-clockwise");
   }
   {
     Slots s = good;
-    s.corners[finite][2] = VertexId(std::uint32_t(s.points.size()));
+    s.records[finite].vertices[2] = VertexId(std::uint32_t(s.points.size()));
     EXPECT_EQ(refused(s), "triangle slot " + std::to_string(finite) + " has an invalid or repeated corner");
   }
   {
-    Slots s = good;
-    s.corners[finite] = {VertexId::none(), VertexId::none(), VertexId::none()};  // A hole.
-    EXPECT_NE(refused(s).find("twins, not one"), std::string::npos);
+    Slots s = good;  // A hole: the slot's neighbours still name it.
+    s.records[finite] = Slots::dead();
+    EXPECT_NE(refused(s).find("has a dead or missing neighbour " + std::to_string(finite)), std::string::npos);
+  }
+  {
+    Slots s = good;  // A neighbour that does not name the slot back.
+    const TriangleId other = s.records[finite].neighbours[0];
+    s.records[finite].neighbours[0] = s.records[finite].neighbours[1];
+    s.records[finite].neighbours[1] = other;
+    EXPECT_NE(refused(s).find("disagree about their shared edge"), std::string::npos);
+  }
+  {
+    Slots s = good;  // A second copy of a triangle: its neighbours do not name it.
+    s.records.push_back(s.records[finite]);
+    EXPECT_NE(refused(s).find("disagree about their shared edge"), std::string::npos);
   }
   {
     Slots s = good;
-    s.corners.push_back(s.corners[finite]);  // A triangle twice.
-    EXPECT_NE(refused(s).find("twins, not one"), std::string::npos);
+    s.records[finite].neighbours[2] = TriangleId(std::uint32_t(s.records.size() + 7));
+    EXPECT_EQ(refused(s), "triangle slot " + std::to_string(finite) + " has a dead or missing neighbour " +
+                              std::to_string(s.records.size() + 7));
   }
   {
     Slots s = good;

@@ -54,6 +54,7 @@ void Triangulation::release_triangle(TriangleId t) {
 // Points the neighbour `outer` (if any) that faced `old` at `replacement`.
 void Triangulation::relink(TriangleId outer, TriangleId old, TriangleId replacement) {
   if (outer.is_none()) return;
+  if (watch_slots_) written_slots_.push_back(outer);
   for (auto& slot : triangles_[outer.value()].neighbours)
     if (slot == old) {
       slot = replacement;

@@ -1,6 +1,7 @@
 #include "tin_session/session.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <chrono>
 #include <functional>
@@ -72,27 +73,72 @@ std::vector<std::string> numbered_ids(std::size_t count, std::uint64_t first) {
 }  // namespace
 
 // The TIN of the version the site had when it was read, and what the site
-// stores per vertex (by the TIN's vertex handle, kept after removal).
-struct Session::Memory {
+// stores per vertex (by the TIN's vertex handle, kept after removal). Opened
+// from the stored slots, the TIN knows no key: it asks this directory, which
+// asks the site's points table (its point_id index), one edited key at a time.
+struct Session::Memory final : editing::KeyDirectory {
+  Memory(Site& site, bool journal) : site(site), tin(tin_options(journal)), journaled(journal) {}
+  Site& site;
   io::CoordinateFrame frame;
-  explicit Memory(bool journal) : tin(tin_options(journal)), journaled(journal) {}
   editing::EditableTin tin;
-  editing::MeshMirror mirror;
-  std::vector<PointState> state_of_vertex;
-  std::vector<std::int64_t> fid_of_vertex;
+  // The slots as the site stores them, what the last commit wrote: the
+  // corners of every triangle slot (to know which finite triangles an edit
+  // destroyed) and the number of vertex slots; slots_stored is false when
+  // the site has none yet (all pages are written at the next edit).
+  std::vector<std::array<VertexId, 3>> stored_corners;
+  std::size_t stored_vertex_slots = 0;
+  bool slots_stored = false;
+  std::vector<std::int64_t> fid_of_vertex;   // By handle; 0: none.
+  std::vector<std::uint32_t> vertex_of_fid;  // The vertices at opening, by fid.
+  std::vector<std::uint32_t> refidded;       // Stored vertex slots whose fid an edit changed.
+  std::vector<TriangleId> written_slots;     // Triangle slots written since the site's were.
+  // The points read from the site or made by edits, by handle.
+  mutable std::unordered_map<std::uint32_t, PointState> state_cache;
   std::uint64_t generation = 0;
   bool at_current = true;  // False after a look at another version.
   bool journaled = false;
 
   void grow() {
     const std::size_t slots = tin.triangulation().vertex_slot_count();
-    if (state_of_vertex.size() < slots) state_of_vertex.resize(slots), fid_of_vertex.resize(slots, 0);
+    if (fid_of_vertex.size() < slots) fid_of_vertex.resize(slots, 0);
+  }
+  void set_fid(VertexId v, std::int64_t fid) {
+    if (v.value() < stored_vertex_slots && fid_of_vertex[v.value()] != fid) refidded.push_back(v.value());
+    fid_of_vertex[v.value()] = fid;
+  }
+  const PointState& state(VertexId v) const {
+    const auto it = state_cache.find(v.value());
+    if (it != state_cache.end()) return it->second;
+    std::optional<std::pair<std::string, PointState>> stored = site.point_of_fid(fid_of_vertex[v.value()]);
+    if (!stored)
+      throw SiteError(SiteError::Kind::bad_file, site.name() + ": the file is corrupt (vertex " +
+                                                     std::to_string(v.value()) + " names no point)");
+    return state_cache.emplace(v.value(), std::move(stored->second)).first->second;
   }
   std::optional<PointState> state_of(const std::string& id) const {
     const VertexId v = tin.vertex_of(id);
     if (v.is_none()) return std::nullopt;
-    return state_of_vertex[v.value()];
+    return state(v);
   }
+
+  // editing::KeyDirectory, for the vertices at opening.
+  VertexId vertex_of(const editing::PointKey& key) const override {
+    const std::optional<std::int64_t> fid = site.fid_of(std::string(key.view()));
+    if (!fid) return VertexId::none();
+    if (*fid <= 0 || std::uint64_t(*fid) >= vertex_of_fid.size() || vertex_of_fid[std::size_t(*fid)] == 0xFFFFFFFFu)
+      throw SiteError(SiteError::Kind::bad_file, site.name() + ": the file is corrupt (point '" +
+                                                     std::string(key.view()) + "' is not in the stored TIN)");
+    return VertexId(vertex_of_fid[std::size_t(*fid)]);
+  }
+  editing::PointKey key_of(VertexId v) const override {
+    std::optional<std::pair<std::string, PointState>> stored = site.point_of_fid(fid_of_vertex[v.value()]);
+    if (!stored)
+      throw SiteError(SiteError::Kind::bad_file, site.name() + ": the file is corrupt (vertex " +
+                                                     std::to_string(v.value()) + " names no point)");
+    state_cache.try_emplace(v.value(), stored->second);
+    return editing::PointKey(stored->first);
+  }
+  std::uint64_t row_of(VertexId v) const override { return std::uint64_t(fid_of_vertex[v.value()]); }
 };
 
 // One changing (or, when !write, looking) call: the edit commands in the
@@ -105,6 +151,8 @@ struct Session::Edit {
   std::string source;                         // Names the lines in messages (a script, a point file).
   bool write = true;
   std::function<void(Session&, Edit&, const SiteState&)> build;
+  // Called after the commands are applied, inside the transaction.
+  std::function<void(Session&)> finish;
 
   std::vector<EditCommand> commands;
   std::vector<PointState> pending;           // The point each add or move makes, by pending_of_command.
@@ -154,43 +202,201 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 }  // namespace
 
+namespace {
+
+// Little-endian fields of the slot pages (site.hpp), whatever the host.
+void put_u32(std::uint8_t* out, std::uint32_t value) {
+  for (int k = 0; k < 4; ++k) out[k] = std::uint8_t(value >> (8 * k));
+}
+void put_u64(std::uint8_t* out, std::uint64_t value) {
+  for (int k = 0; k < 8; ++k) out[k] = std::uint8_t(value >> (8 * k));
+}
+std::uint32_t get_u32(const std::uint8_t* in) {
+  std::uint32_t value = 0;
+  for (int k = 0; k < 4; ++k) value |= std::uint32_t(in[k]) << (8 * k);
+  return value;
+}
+std::uint64_t get_u64(const std::uint8_t* in) {
+  std::uint64_t value = 0;
+  for (int k = 0; k < 8; ++k) value |= std::uint64_t(in[k]) << (8 * k);
+  return value;
+}
+
+std::array<VertexId, 3> corners_of(const Triangulation& t, std::size_t slot) {
+  const TriangleId id(static_cast<std::uint32_t>(slot));
+  if (!t.is_live(id)) return {VertexId::none(), VertexId::none(), VertexId::none()};
+  return {t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)};
+}
+
+bool is_finite(const std::array<VertexId, 3>& c) {
+  return !c[0].is_none() && !Triangulation::is_frame(c[0]) && !Triangulation::is_frame(c[1]) &&
+         !Triangulation::is_frame(c[2]);
+}
+
+}  // namespace
+
 void Session::load(bool journal) {
   memory_.reset();
   const auto read_start = Clock::now();
-  auto memory = std::make_unique<Memory>(journal);
+  auto memory = std::make_unique<Memory>(site_, journal);
   memory->frame = io::CoordinateFrame::from_text(site_.frame_text(), site_.name() + " (tin_frame)");
-  std::vector<editing::KeyedPoint> keyed;
-  std::vector<PointState> states;
-  std::vector<std::int64_t> fids;
-  const std::size_t count = site_.largest_point_fid();  // >= the count, without a scan.
-  keyed.reserve(count), states.reserve(count), fids.reserve(count);
-  site_.read_points([&](std::int64_t fid, const std::string& id, const PointState& p) {
-    keyed.push_back({id, {p.work_x, p.work_y}, p.z, keyed.size()});
-    states.push_back(p);
-    fids.push_back(fid);
-  });
-  load_timing_.read_s = seconds_since(read_start);
-  const auto build_start = Clock::now();
-  const std::vector<std::size_t> repeated = memory->tin.load(keyed);
-  if (!repeated.empty())
-    throw SiteError(SiteError::Kind::bad_file, site_.name() + ": the file is corrupt (point '" +
-                                                   keyed[repeated[0]].key.str() + "' repeats another point's x and y)");
-  memory->grow();
-  const Triangulation& t = memory->tin.triangulation();
-  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
-    if (t.is_live(VertexId(v)) && !Triangulation::is_frame(VertexId(v))) {
-      const std::uint64_t i = memory->tin.row_of(VertexId(v));
-      memory->state_of_vertex[v] = std::move(states[i]);
-      memory->fid_of_vertex[v] = fids[i];
-    }
-  load_timing_.build_s = seconds_since(build_start);
-  const auto mirror_start = Clock::now();
-  memory->mirror.rebuild(t);
-  memory->mirror.set_recording(true);
-  load_timing_.mirror_s = seconds_since(mirror_start);
-  memory->tin.set_update_observer(&editing::MeshMirror::follow, &memory->mirror);
+  const std::optional<SlotCounts> counts = site_.slot_counts();
+  if (counts) {
+    // The stored slots: every page present and whole, or the file is corrupt.
+    auto corrupt = [&](const std::string& why) {
+      return SiteError(SiteError::Kind::bad_file, site_.name() + ": the file is corrupt (its stored TIN: " + why + ")");
+    };
+    const std::size_t vertex_slots = counts->vertex_slots, triangle_slots = counts->triangle_slots;
+    if (vertex_slots >= Triangulation::kFirstFrameVertex || triangle_slots >= TriangleId::none().value())
+      throw corrupt("more slots than handles");
+    std::vector<Point2> points(vertex_slots);
+    std::vector<double> elevations(vertex_slots);
+    memory->fid_of_vertex.assign(vertex_slots, 0);
+    std::vector<Triangulation::TriangleRecord> records(triangle_slots);
+    auto read_pages = [&](SlotKind kind, std::size_t slots, std::size_t bytes, auto&& each_slot) {
+      std::size_t expected_page = 0;
+      site_.read_slot_pages(kind, [&](std::uint32_t page, std::span<const std::uint8_t> data) {
+        const std::size_t first = std::size_t(page) * kSlotsPerPage;
+        const std::size_t count = first < slots ? std::min<std::size_t>(kSlotsPerPage, slots - first) : 0;
+        if (page != expected_page || data.size() != count * bytes)
+          throw corrupt("page " + std::to_string(page) + " of the " +
+                        (kind == SlotKind::vertices ? "vertex" : "triangle") + " slots is missing or misshapen");
+        for (std::size_t k = 0; k < count; ++k) each_slot(first + k, data.data() + k * bytes);
+        ++expected_page;
+      });
+      if (expected_page * kSlotsPerPage < slots)
+        throw corrupt(std::string(kind == SlotKind::vertices ? "vertex" : "triangle") + " slot pages are missing");
+    };
+    read_pages(SlotKind::vertices, vertex_slots, kVertexSlotBytes, [&](std::size_t v, const std::uint8_t* in) {
+      points[v] = {std::bit_cast<double>(get_u64(in)), std::bit_cast<double>(get_u64(in + 8))};
+      elevations[v] = std::bit_cast<double>(get_u64(in + 16));
+      memory->fid_of_vertex[v] = static_cast<std::int64_t>(get_u64(in + 24));
+    });
+    read_pages(SlotKind::triangles, triangle_slots, kTriangleSlotBytes, [&](std::size_t t, const std::uint8_t* in) {
+      records[t] = {{VertexId(get_u32(in)), VertexId(get_u32(in + 4)), VertexId(get_u32(in + 8))},
+                    {TriangleId(get_u32(in + 12)), TriangleId(get_u32(in + 16)), TriangleId(get_u32(in + 20))}};
+    });
+    load_timing_.read_s = seconds_since(read_start);
+    const auto build_start = Clock::now();
+    std::string problem;
+    std::optional<Triangulation> opened =
+        Triangulation::open_slots(tin_options(journal), points, elevations, records, &problem);
+    if (!opened) throw corrupt(problem);
+    std::int64_t largest_fid = 0;
+    for (std::uint32_t v = 0; v < vertex_slots; ++v)
+      if (opened->is_live(VertexId(v))) largest_fid = std::max(largest_fid, memory->fid_of_vertex[v]);
+    memory->vertex_of_fid.assign(std::size_t(largest_fid) + 1, 0xFFFFFFFFu);
+    for (std::uint32_t v = 0; v < vertex_slots; ++v)
+      if (opened->is_live(VertexId(v))) {
+        const std::int64_t fid = memory->fid_of_vertex[v];
+        if (fid <= 0 || memory->vertex_of_fid[std::size_t(fid)] != 0xFFFFFFFFu)
+          throw corrupt("vertex " + std::to_string(v) + " has fid " + std::to_string(fid) + ", not a point's own");
+        memory->vertex_of_fid[std::size_t(fid)] = v;
+      }
+    memory->tin.adopt(std::move(*opened), *memory);
+    memory->stored_corners.resize(triangle_slots);
+    for (std::size_t slot = 0; slot < triangle_slots; ++slot) memory->stored_corners[slot] = records[slot].vertices;
+    memory->stored_vertex_slots = vertex_slots;
+    memory->slots_stored = true;
+    load_timing_.build_s = seconds_since(build_start);
+    load_timing_.mirror_s = 0;
+  } else {
+    // No stored slots yet (a new or an upgraded site): build from the points.
+    std::vector<editing::KeyedPoint> keyed;
+    std::vector<PointState> states;
+    std::vector<std::int64_t> fids;
+    const std::size_t count = site_.largest_point_fid();  // >= the count, without a scan.
+    keyed.reserve(count), states.reserve(count), fids.reserve(count);
+    site_.read_points([&](std::int64_t fid, const std::string& id, const PointState& p) {
+      keyed.push_back({id, {p.work_x, p.work_y}, p.z, keyed.size()});
+      states.push_back(p);
+      fids.push_back(fid);
+    });
+    load_timing_.read_s = seconds_since(read_start);
+    const auto build_start = Clock::now();
+    const std::vector<std::size_t> repeated = memory->tin.load(keyed);
+    if (!repeated.empty())
+      throw SiteError(SiteError::Kind::bad_file, site_.name() + ": the file is corrupt (point '" +
+                                                     keyed[repeated[0]].key.str() + "' repeats another point's x and y)");
+    memory->grow();
+    const Triangulation& t = memory->tin.triangulation();
+    memory->state_cache.reserve(t.vertex_count());
+    for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+      if (t.is_live(VertexId(v)) && !Triangulation::is_frame(VertexId(v))) {
+        const std::uint64_t i = memory->tin.row_of(VertexId(v));
+        memory->state_cache.emplace(v, std::move(states[i]));
+        memory->fid_of_vertex[v] = fids[i];
+      }
+    load_timing_.build_s = seconds_since(build_start);
+    const auto mirror_start = Clock::now();
+    memory->stored_corners.resize(t.triangle_slot_count());
+    for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot) memory->stored_corners[slot] = corners_of(t, slot);
+    memory->stored_vertex_slots = t.vertex_slot_count();
+    memory->slots_stored = false;
+    load_timing_.mirror_s = seconds_since(mirror_start);
+  }
+  memory->tin.set_slot_watch(true);
   memory->generation = site_.state().generation;
   memory_ = std::move(memory);
+}
+
+// Writes the pages of the slots that changed since the site's were written
+// (all of them when the site has none yet) and their counts.
+void Session::store_slots() {
+  Memory& m = *memory_;
+  const Triangulation& t = m.tin.triangulation();
+  std::vector<std::uint32_t> vertex_pages, triangle_pages;
+  auto page_of = [](std::size_t slot) { return static_cast<std::uint32_t>(slot / kSlotsPerPage); };
+  auto pages_upto = [&](std::vector<std::uint32_t>& pages, std::size_t from, std::size_t to) {
+    for (std::size_t p = from / kSlotsPerPage; p * kSlotsPerPage < to; ++p) pages.push_back(std::uint32_t(p));
+  };
+  if (!m.slots_stored) {
+    pages_upto(vertex_pages, 0, t.vertex_slot_count());
+    pages_upto(triangle_pages, 0, t.triangle_slot_count());
+  } else {
+    pages_upto(vertex_pages, m.stored_vertex_slots, t.vertex_slot_count());
+    for (std::uint32_t v : m.refidded) vertex_pages.push_back(page_of(v));
+    for (TriangleId slot : m.written_slots) triangle_pages.push_back(page_of(slot.value()));
+  }
+  for (auto* pages : {&vertex_pages, &triangle_pages}) {
+    std::sort(pages->begin(), pages->end());
+    pages->erase(std::unique(pages->begin(), pages->end()), pages->end());
+  }
+  std::vector<std::uint8_t> data;
+  for (std::uint32_t page : vertex_pages) {
+    const std::size_t first = std::size_t(page) * kSlotsPerPage;
+    const std::size_t count = std::min<std::size_t>(kSlotsPerPage, t.vertex_slot_count() - first);
+    data.assign(count * kVertexSlotBytes, 0);
+    for (std::size_t k = 0; k < count; ++k) {
+      const VertexId v(static_cast<std::uint32_t>(first + k));
+      std::uint8_t* out = data.data() + k * kVertexSlotBytes;
+      put_u64(out, std::bit_cast<std::uint64_t>(t.point(v).x));
+      put_u64(out + 8, std::bit_cast<std::uint64_t>(t.point(v).y));
+      put_u64(out + 16, std::bit_cast<std::uint64_t>(t.elevation(v)));
+      put_u64(out + 24, static_cast<std::uint64_t>(m.fid_of_vertex[v.value()]));
+    }
+    site_.write_slot_page(SlotKind::vertices, page, data);
+  }
+  for (std::uint32_t page : triangle_pages) {
+    const std::size_t first = std::size_t(page) * kSlotsPerPage;
+    const std::size_t count = std::min<std::size_t>(kSlotsPerPage, t.triangle_slot_count() - first);
+    data.assign(count * kTriangleSlotBytes, 0);
+    for (std::size_t k = 0; k < count; ++k) {
+      const TriangleId slot(static_cast<std::uint32_t>(first + k));
+      const bool live = t.is_live(slot);
+      for (int i = 0; i < 3; ++i) {
+        std::uint8_t* out = data.data() + k * kTriangleSlotBytes + 4 * i;
+        put_u32(out, live ? t.vertex(slot, i).value() : VertexId::none().value());
+        put_u32(out + 12, live ? t.neighbour(slot, i).value() : TriangleId::none().value());
+      }
+    }
+    site_.write_slot_page(SlotKind::triangles, page, data);
+  }
+  site_.set_slot_counts({t.vertex_slot_count(), t.triangle_slot_count()});
+  m.stored_vertex_slots = t.vertex_slot_count();
+  m.refidded.clear();
+  m.written_slots.clear();
+  m.slots_stored = true;
 }
 
 void Session::ensure_loaded(bool journal) {
@@ -233,11 +439,31 @@ EditSummary Session::run_edit(Edit& edit) {
         TouchedPoint t;
         t.id = c.id;
         const VertexId v = m.tin.vertex_of(c.id);
-        if (!v.is_none()) t.before = m.state_of_vertex[v.value()], t.before_fid = m.fid_of_vertex[v.value()];
+        if (!v.is_none()) t.before = m.state(v), t.before_fid = m.fid_of_vertex[v.value()];
         touched.push_back(std::move(t));
       }
     const std::size_t first_new_vertex = m.tin.triangulation().vertex_slot_count();
-    m.mirror.take_changes();
+    // The finite triangles, net, from the slots the edit wrote: a slot's
+    // stored corners died, its corners now were made (a triangle made and
+    // destroyed again within the edit cancels).
+    std::unordered_map<std::array<VertexId, 3>, int, TripleHash> net;
+    auto take_triangles = [&](bool count) {
+      const Triangulation& t = m.tin.triangulation();
+      std::vector<TriangleId> written = m.tin.take_written_slots();
+      std::sort(written.begin(), written.end());
+      written.erase(std::unique(written.begin(), written.end()), written.end());
+      if (m.stored_corners.size() < t.triangle_slot_count())
+        m.stored_corners.resize(t.triangle_slot_count(), {VertexId::none(), VertexId::none(), VertexId::none()});
+      for (TriangleId slot : written) {
+        std::array<VertexId, 3>& stored = m.stored_corners[slot.value()];
+        const std::array<VertexId, 3> now = corners_of(t, slot.value());
+        if (count && is_finite(stored)) --net[canonical(stored)];
+        if (count && is_finite(now)) ++net[canonical(now)];
+        stored = now;
+      }
+      m.written_slots.insert(m.written_slots.end(), written.begin(), written.end());
+    };
+    take_triangles(false);
     try {
       auto apply_part = [&](std::size_t begin, std::size_t end) {
         const std::vector<EditCommand> part(edit.commands.begin() + begin, edit.commands.begin() + end);
@@ -251,7 +477,7 @@ EditSummary Session::run_edit(Edit& edit) {
         });
       } else {
         apply_part(0, edit.uncounted);
-        m.mirror.take_changes();
+        take_triangles(false);
         apply_part(edit.uncounted, edit.commands.size());
       }
     } catch (const editing::EditScriptError& e) {
@@ -259,6 +485,7 @@ EditSummary Session::run_edit(Edit& edit) {
       throw bad_edit(where + ": " + e.reason);
     }
     m.grow();
+    take_triangles(true);
 
     // The points after, and their rows.
     EditSummary summary;
@@ -267,32 +494,27 @@ EditSummary Session::run_edit(Edit& edit) {
       t.after_vertex = m.tin.vertex_of(t.id);
       if (!t.after_vertex.is_none()) {
         const std::uint32_t v = t.after_vertex.value();
-        if (v >= first_new_vertex) m.state_of_vertex[v] = edit.pending[m.tin.row_of(t.after_vertex)];
-        t.after = m.state_of_vertex[v];
+        if (v >= first_new_vertex) m.state_cache[v] = edit.pending[m.tin.row_of(t.after_vertex)];
+        t.after = m.state(t.after_vertex);
       }
       if (t.before == t.after) {
-        if (t.after) m.fid_of_vertex[t.after_vertex.value()] = t.before_fid;
+        if (t.after) m.set_fid(t.after_vertex, t.before_fid);
         continue;
       }
       if (!t.before) {
         ++summary.added;
-        m.fid_of_vertex[t.after_vertex.value()] = edit.write ? site_.insert_point(t.id, *t.after) : 0;
+        m.set_fid(t.after_vertex, edit.write ? site_.insert_point(t.id, *t.after) : 0);
       } else if (!t.after) {
         ++summary.removed;
         if (edit.write) site_.delete_point(t.before_fid);
       } else {
         ++summary.moved;
-        m.fid_of_vertex[t.after_vertex.value()] = t.before_fid;
+        m.set_fid(t.after_vertex, t.before_fid);
         if (edit.write) site_.update_point(t.before_fid, *t.after);
       }
       changes.push_back({t.id, t.before, t.after});
     }
 
-    // The triangles, net: made and destroyed again within the edit cancel.
-    const editing::MeshMirror::Changes triangles = m.mirror.take_changes();
-    std::unordered_map<std::array<VertexId, 3>, int, TripleHash> net;
-    for (const auto& t : triangles.removed) --net[canonical(t)];
-    for (const auto& t : triangles.added) ++net[canonical(t)];
     auto fids_of = [&](const std::array<VertexId, 3>& t) {
       std::array<std::int64_t, 3> f{m.fid_of_vertex[t[0].value()], m.fid_of_vertex[t[1].value()],
                                     m.fid_of_vertex[t[2].value()]};
@@ -307,22 +529,10 @@ EditSummary Session::run_edit(Edit& edit) {
     for (const auto& [t, count] : net)
       if (count > 0) {
         ++summary.triangles_added;
-        if (!edit.write) continue;
-        std::array<Point3, 3> corners;
-        std::array<std::int64_t, 3> fids;
-        // Rotate the corners with their fids so that the smallest fid leads.
-        int lead = 0;
-        for (int k = 1; k < 3; ++k)
-          if (m.fid_of_vertex[t[k].value()] < m.fid_of_vertex[t[lead].value()]) lead = k;
-        for (int k = 0; k < 3; ++k) {
-          const VertexId v = t[(lead + k) % 3];
-          const PointState& p = m.state_of_vertex[v.value()];
-          corners[k] = {p.x, p.y, p.z};
-          fids[k] = m.fid_of_vertex[v.value()];
-        }
-        site_.insert_triangle(fids, corners);
+        if (edit.write) insert_triangle(t);
       }
 
+    if (edit.finish) edit.finish(*this);
     if (!edit.write) {
       site_.rollback();
       m.at_current = false;
@@ -343,6 +553,7 @@ EditSummary Session::run_edit(Edit& edit) {
       state.current = *edit.moves_to;
     }
     ++state.generation;
+    store_slots();
     site_.set_state(state);
     site_.touch_contents();
     site_.commit();
@@ -358,6 +569,24 @@ EditSummary Session::run_edit(Edit& edit) {
     memory_.reset();  // The TIN may hold part of the edit: read the site again next time.
     throw;
   }
+}
+
+// Writes the finite triangle (vertex handles, counter-clockwise) to the
+// triangles layer, its corners rotated so that the smallest fid leads.
+void Session::insert_triangle(const std::array<VertexId, 3>& t) {
+  const Memory& m = *memory_;
+  int lead = 0;
+  for (int k = 1; k < 3; ++k)
+    if (m.fid_of_vertex[t[k].value()] < m.fid_of_vertex[t[lead].value()]) lead = k;
+  std::array<Point3, 3> corners;
+  std::array<std::int64_t, 3> fids;
+  for (int k = 0; k < 3; ++k) {
+    const VertexId v = t[(lead + k) % 3];
+    const PointState& p = m.state(v);
+    corners[k] = {p.x, p.y, p.z};
+    fids[k] = m.fid_of_vertex[v.value()];
+  }
+  site_.insert_triangle(fids, corners);
 }
 
 // --- Creating ----------------------------------------------------------------
@@ -443,26 +672,18 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
       site.commit();
     }
     {
-      // The triangles: the TIN as a fresh session builds it.
+      // The triangles and the slots: the TIN as a fresh session builds it.
       Session session(temporary);
       session.site_.begin_edit();
       session.load(false);
-      const Memory& m = *session.memory_;
-      for (const auto& cell : m.mirror.cells()) {
-        int lead = 0;
-        for (int k = 1; k < 3; ++k)
-          if (m.fid_of_vertex[cell[k].value()] < m.fid_of_vertex[cell[lead].value()]) lead = k;
-        std::array<Point3, 3> corners;
-        std::array<std::int64_t, 3> fids;
-        for (int k = 0; k < 3; ++k) {
-          const VertexId v = cell[(lead + k) % 3];
-          const PointState& p = m.state_of_vertex[v.value()];
-          corners[k] = {p.x, p.y, p.z};
-          fids[k] = m.fid_of_vertex[v.value()];
-        }
-        session.site_.insert_triangle(fids, corners);
+      const Triangulation& t = session.memory_->tin.triangulation();
+      for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot) {
+        const std::array<VertexId, 3> c = corners_of(t, slot);
+        if (!is_finite(c)) continue;
+        session.insert_triangle(c);
+        ++summary.triangles_added;
       }
-      summary.triangles_added = m.mirror.size();
+      session.store_slots();
       session.site_.index_layers();
       session.site_.set_state({0, 0, 1});
       session.site_.commit();
@@ -768,6 +989,7 @@ VersionDiff Session::diff(std::uint64_t from, std::uint64_t to) {
 }
 
 io::Mesh Session::mesh(std::optional<std::uint64_t> version) {
+  io::Mesh mesh;
   Edit there;
   there.write = false;
   there.build = [&](Session& s, Edit& e, const SiteState& state) {
@@ -777,25 +999,48 @@ io::Mesh Session::mesh(std::optional<std::uint64_t> version) {
                      std::to_string(state.newest) + ")");
     s.move_to(target, e);
   };
+  // In the same transaction: the stored points (the vertices at opening)
+  // in one pass, the ones the look made from memory.
+  there.finish = [&](Session& s) {
+    const Memory& m = *s.memory_;
+    const Triangulation& t = m.tin.triangulation();
+    std::unordered_map<std::int64_t, std::pair<std::string, PointState>> stored;
+    stored.reserve(t.vertex_count());
+    s.site_.read_points([&](std::int64_t fid, const std::string& id, const PointState& p) { stored.try_emplace(fid, id, p); });
+    struct Named {
+      std::string id;
+      PointState point;
+      VertexId vertex;
+    };
+    std::vector<Named> live;
+    live.reserve(t.vertex_count());
+    for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v) {
+      const VertexId vertex(v);
+      if (!t.is_live(vertex)) continue;
+      const auto cached = m.state_cache.find(v);
+      const auto it = stored.find(m.fid_of_vertex[v]);
+      if (cached != m.state_cache.end() && (it == stored.end() || v >= m.stored_vertex_slots))
+        live.push_back({m.tin.key_of(vertex).str(), cached->second, vertex});
+      else if (it != stored.end())
+        live.push_back({it->second.first, it->second.second, vertex});
+      else
+        throw SiteError(SiteError::Kind::bad_file, s.site_.name() + ": the file is corrupt (vertex " +
+                                                       std::to_string(v) + " names no point)");
+    }
+    std::sort(live.begin(), live.end(), [](const Named& a, const Named& b) { return a.id < b.id; });
+    std::vector<std::uint32_t> index(t.vertex_slot_count(), 0);
+    mesh.vertices.reserve(live.size());
+    for (const Named& n : live) {
+      index[n.vertex.value()] = static_cast<std::uint32_t>(mesh.vertices.size());
+      mesh.vertices.push_back({n.point.x, n.point.y, n.point.z});
+    }
+    mesh.triangles.reserve(2 * live.size());
+    for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot) {
+      const std::array<VertexId, 3> c = corners_of(t, slot);
+      if (is_finite(c)) mesh.triangles.push_back({index[c[0].value()], index[c[1].value()], index[c[2].value()]});
+    }
+  };
   run_edit(there);
-  const Memory& m = *memory_;
-  const Triangulation& t = m.tin.triangulation();
-  std::vector<VertexId> live;
-  live.reserve(t.vertex_count());
-  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
-    if (t.is_live(VertexId(v)) && !Triangulation::is_frame(VertexId(v))) live.push_back(VertexId(v));
-  std::sort(live.begin(), live.end(), [&](VertexId a, VertexId b) { return m.tin.key_of(a).view() < m.tin.key_of(b).view(); });
-  io::Mesh mesh;
-  std::vector<std::uint32_t> index(t.vertex_slot_count(), 0);
-  mesh.vertices.reserve(live.size());
-  for (VertexId v : live) {
-    index[v.value()] = static_cast<std::uint32_t>(mesh.vertices.size());
-    const PointState& p = m.state_of_vertex[v.value()];
-    mesh.vertices.push_back({p.x, p.y, p.z});
-  }
-  mesh.triangles.reserve(m.mirror.size());
-  for (const auto& cell : m.mirror.cells())
-    mesh.triangles.push_back({index[cell[0].value()], index[cell[1].value()], index[cell[2].value()]});
   return mesh;
 }
 

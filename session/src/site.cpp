@@ -55,6 +55,16 @@ CREATE TABLE tin_changes (
   PRIMARY KEY (version, seq)) WITHOUT ROWID;
 )sql";
 
+// The tables layout 2 added (also what an upgrade from layout 1 makes).
+constexpr const char* kSlotSchema = R"sql(
+CREATE TABLE tin_slots (id INTEGER PRIMARY KEY, data BLOB NOT NULL);
+CREATE TABLE tin_slot_counts (vertex_slots INTEGER NOT NULL, triangle_slots INTEGER NOT NULL);
+)sql";
+
+std::int64_t slot_page_id(SlotKind kind, std::uint32_t page) {
+  return static_cast<std::int64_t>(kind) << 32 | static_cast<std::int64_t>(page);
+}
+
 // The GeoPackage R-tree extension for a layer (OGC 12-128r18, annex F.3):
 // the rtree table and the triggers that keep it in step with every write,
 // ours or another program's (QGIS editing the layer).
@@ -169,6 +179,7 @@ void Site::create(const std::filesystem::path& path, const SiteCrs& crs, const s
              "; PRAGMA user_version = " + std::to_string(kGeoPackageVersion) + "; PRAGMA journal_mode = WAL");
   db.execute("BEGIN IMMEDIATE");
   db.execute(kSchema);
+  db.execute(kSlotSchema);
   db.execute(
       "INSERT INTO gpkg_spatial_ref_sys VALUES"
       "('Undefined Cartesian SRS', -1, 'NONE', -1, 'undefined', 'undefined Cartesian coordinate reference system'),"
@@ -216,7 +227,7 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
               }(),
               path),
           Database::Mode::read_write, wait_for_lock ? kWaitTimeoutMs : kBusyTimeoutMs) {
-  statements_.resize(16);
+  statements_.resize(24);
   register_geometry_functions(db_.handle());
   check_layout();
   db_.execute("PRAGMA synchronous = FULL");
@@ -236,7 +247,12 @@ void Site::check_layout() {
   }
   if (pragma("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'tin_layout'") == 0)
     throw SiteError(SiteError::Kind::bad_file, name() + ": not a tin site (no tin_layout table)");
-  const std::int64_t layout = pragma("SELECT layout_version FROM tin_layout");
+  std::int64_t layout = pragma("SELECT layout_version FROM tin_layout");
+  opened_layout_ = layout;
+  if (layout == 1) {
+    upgrade_from_layout_1();
+    layout = pragma("SELECT layout_version FROM tin_layout");
+  }
   if (layout != kLayoutVersion)
     throw SiteError(SiteError::Kind::bad_file, name() + ": site layout version " + std::to_string(layout) +
                                                    " is not this tin's (" + std::to_string(kLayoutVersion) +
@@ -244,6 +260,30 @@ void Site::check_layout() {
   Statement srs = db_.prepare("SELECT srs_id FROM gpkg_geometry_columns WHERE table_name = 'points'");
   if (!srs.step()) throw SiteError(SiteError::Kind::bad_file, name() + ": not a tin site (no points layer)");
   srs_id_ = static_cast<std::int32_t>(srs.integer(0));
+}
+
+void Site::upgrade_from_layout_1() {
+  // The copy first, of a consistent snapshot (VACUUM INTO reads one), so
+  // that nothing of the old file can be lost whatever happens next; then the
+  // new tables and the layout number in one transaction.
+  const std::filesystem::path backup = upgrade_backup(name());
+  if (std::filesystem::exists(backup))
+    throw SiteError(SiteError::Kind::bad_file, name() + ": cannot upgrade the site from layout 1: the backup " +
+                                                   backup.string() + " exists already");
+  db_.execute("VACUUM INTO " + quoted(backup.string()));
+  db_.execute("BEGIN IMMEDIATE");
+  try {
+    Statement s = db_.prepare("SELECT layout_version FROM tin_layout");
+    s.step();
+    if (s.integer(0) == 1) {  // Not upgraded by another process meanwhile.
+      db_.execute(kSlotSchema);
+      db_.execute("UPDATE tin_layout SET layout_version = " + std::to_string(kLayoutVersion));
+    }
+    db_.execute("COMMIT");
+  } catch (...) {
+    rollback();
+    throw;
+  }
 }
 
 Statement& Site::cached(int slot, const char* sql) {
@@ -324,6 +364,65 @@ void Site::read_points(const std::function<void(std::int64_t, const std::string&
     p.work_x = s.real(5), p.work_y = s.real(6);
     each(s.integer(0), s.text(1), p);
   }
+}
+
+std::optional<std::int64_t> Site::fid_of(const std::string& id) {
+  Statement& s = cached(14, "SELECT fid FROM points WHERE point_id = ?");
+  s.bind(1, std::string_view(id));
+  std::optional<std::int64_t> fid;
+  if (s.step()) fid = s.integer(0);
+  s.reset();
+  return fid;
+}
+
+std::optional<std::pair<std::string, PointState>> Site::point_of_fid(std::int64_t fid) {
+  Statement& s = cached(15, "SELECT point_id, geom, elevation, description, work_x, work_y FROM points WHERE fid = ?");
+  s.bind(1, fid);
+  std::optional<std::pair<std::string, PointState>> out;
+  if (s.step()) {
+    const std::optional<Point3> xyz = read_point_blob(s.blob(1));
+    if (!xyz) {
+      s.reset();
+      throw SiteError(SiteError::Kind::bad_file, name() + ": the file is corrupt (point fid " + std::to_string(fid) +
+                                                     " has no PointZ geometry)");
+    }
+    out.emplace(s.text(0), PointState{xyz->x, xyz->y, s.real(2), s.real(4), s.real(5), s.text(3)});
+  }
+  s.reset();
+  return out;
+}
+
+std::optional<SlotCounts> Site::slot_counts() {
+  Statement& s = cached(16, "SELECT vertex_slots, triangle_slots FROM tin_slot_counts");
+  std::optional<SlotCounts> counts;
+  if (s.step()) counts = SlotCounts{std::uint64_t(s.integer(0)), std::uint64_t(s.integer(1))};
+  s.reset();
+  return counts;
+}
+
+void Site::set_slot_counts(const SlotCounts& counts) {
+  cached(17, "DELETE FROM tin_slot_counts").run();
+  cached(18, "INSERT INTO tin_slot_counts VALUES(?, ?)")
+      .bind(1, std::int64_t(counts.vertex_slots))
+      .bind(2, std::int64_t(counts.triangle_slots))
+      .run();
+}
+
+void Site::read_slot_pages(SlotKind kind,
+                           const std::function<void(std::uint32_t, std::span<const std::uint8_t>)>& each) {
+  Statement& s = cached(19, "SELECT id, data FROM tin_slots WHERE id >= ? AND id < ? ORDER BY id");
+  s.bind(1, slot_page_id(kind, 0)).bind(2, slot_page_id(kind, 0) + (std::int64_t(1) << 32));
+  try {
+    while (s.step()) each(static_cast<std::uint32_t>(s.integer(0) & 0xFFFFFFFF), s.blob(1));
+  } catch (...) {
+    s.reset();
+    throw;
+  }
+  s.reset();
+}
+
+void Site::write_slot_page(SlotKind kind, std::uint32_t page, std::span<const std::uint8_t> data) {
+  cached(20, "INSERT OR REPLACE INTO tin_slots VALUES(?, ?)").bind(1, slot_page_id(kind, page)).bind_blob(2, data).run();
 }
 
 std::int64_t Site::insert_point(const std::string& id, const PointState& p) {

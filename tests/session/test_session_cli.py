@@ -330,6 +330,30 @@ class SessionCliTest(unittest.TestCase):
         r = run("add", site.path, "5", "x", 1, 1, check=False)
         self.assertEqual((r.returncode, r.stderr), (2, "tin session add: x 'x' is not a number\n"))
 
+    def test_an_old_site_is_upgraded_with_a_copy_kept(self):
+        site = Site(self.dir)
+        start = os.path.join(self.dir, "base.pnezd")
+        model = {str(k): (float(k % 7), float(k // 7) + 0.5 * (k % 2), float(k)) for k in range(1, 60)}
+        write_pnezd(start, model)
+        run("create", site.path, "--from", start, "--format", "pnezd")
+        run("add", site.path, "A", 2.25, 3.75, 5)
+        model["A"] = (2.25, 3.75, 5.0)
+        with sqlite3.connect(site.path) as db:  # What layout 1 was: no stored slots.
+            db.executescript("DROP TABLE tin_slots; DROP TABLE tin_slot_counts; UPDATE tin_layout SET layout_version = 1")
+        r = run("remove", site.path, "A")
+        backup = site.path + ".layout-1.bak"
+        self.assertEqual(r.stderr.splitlines()[0],
+                         f"tin session: {site.path}: upgraded from layout 1 to 2; the old file is kept as {backup}")
+        del model["A"]
+        self.check_against_fresh(site, model, "after the upgrade")
+        with sqlite3.connect(f"file:{backup}?mode=ro", uri=True) as db:
+            self.assertEqual(db.execute("SELECT layout_version FROM tin_layout").fetchone(), (1,))
+            self.assertEqual(db.execute("SELECT count(*) FROM points").fetchone(), (len(model) + 1,))
+        r = run("undo", site.path)
+        self.assertNotIn("upgraded", r.stderr)  # Upgraded once.
+        model["A"] = (2.25, 3.75, 5.0)
+        self.check_against_fresh(site, model, "undo across the upgrade")
+
     def test_gdal_reads_the_layers_and_crs(self):
         # A geographic site: longitude/latitude points, EPSG:4326 layers.
         xyz = os.path.join(self.dir, "lonlat.xyz")

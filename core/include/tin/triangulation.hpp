@@ -234,35 +234,6 @@ class Triangulation {
   void reset_history(std::size_t max_versions);
   MemoryUsage memory_usage() const;
 
-  // --- Storing and opening again -------------------------------------------
-  // A store that keeps a triangulation's slots (a survey site file) opens it
-  // again from them without inserting a point: per vertex slot its point()
-  // and elevation(), per triangle slot its corners as vertex() gives them
-  // (frame triangles included; a dead slot holds three none). Neighbours,
-  // each vertex's triangle, the live counts and the free slots are rebuilt
-  // from the corners in O(n), and every handle stays what it was. The result
-  // is version 0 of its own history (Options::max_versions from now on); a
-  // history DAG (LocateMethod::history_dag) is built by a reorganization.
-  // Returns none, with the reason in `problem`, when the slots are not a
-  // triangulation of this kind: a corner out of range, a non-finite point, a
-  // triangle that is not counter-clockwise (exact, frame rules included), an
-  // edge without exactly one twin, a vertex whose triangles are not one
-  // closed fan, or a count against Euler's formula. The empty-circle property
-  // is not checked (validate() does, in O(n) exact in-circle tests).
-  static std::optional<Triangulation> open_slots(Options options, std::span<const Point2> points,
-                                                 std::span<const double> elevations,
-                                                 std::span<const std::array<VertexId, 3>> corners,
-                                                 std::string* problem = nullptr);
-  // For such a store, while watching: the triangle slots whose corners were
-  // written (made, reused or released) since the last take_written_slots(),
-  // so that it rewrites only those; vertex slots are only ever appended.
-  // A slot may be listed more than once.
-  void set_slot_watch(bool watch) {
-    watch_slots_ = watch;
-    written_slots_.clear();
-  }
-  std::vector<TriangleId> take_written_slots() { return std::exchange(written_slots_, {}); }
-
   // Checks topology (neighbour symmetry, counter-clockwise orientation, the
   // vertex-to-triangle links, Euler's formula) and the empty-circle property of
   // every edge with the exact, perturbed predicates. Costs O(n).
@@ -276,6 +247,37 @@ class Triangulation {
     std::array<VertexId, 3> vertices;
     std::array<TriangleId, 3> neighbours;
   };
+
+  // --- Storing and opening again -------------------------------------------
+  // A store that keeps a triangulation's slots (a survey site file) opens it
+  // again from them without inserting a point: per vertex slot its point()
+  // and elevation(), per triangle slot its record (corners and neighbours as
+  // vertex() and neighbour() give them, frame triangles included; a dead
+  // slot holds none throughout). Each vertex's triangle, the live counts and
+  // the free slots are rebuilt in O(n), and every handle stays what it was.
+  // The result is version 0 of its own history (Options::max_versions from
+  // now on); a history DAG (LocateMethod::history_dag) is built by a
+  // reorganization. Returns none, with the reason in `problem`, when the
+  // slots are not a triangulation of this kind: a corner or neighbour out of
+  // range or dead, a non-finite point, a triangle that is not
+  // counter-clockwise (exact, frame rules included), neighbours that do not
+  // name each other across the same edge, an edge without a neighbour other
+  // than the frame's three, or counts against Euler's formula. The
+  // empty-circle property is not checked here (validate() does, in O(n)
+  // exact in-circle tests).
+  static std::optional<Triangulation> open_slots(Options options, std::span<const Point2> points,
+                                                 std::span<const double> elevations,
+                                                 std::span<const TriangleRecord> triangles,
+                                                 std::string* problem = nullptr);
+  // For such a store, while watching: the triangle slots whose records were
+  // written (made, reused, released, or given a new neighbour) since the
+  // last take_written_slots(), so that it rewrites only those; vertex slots
+  // are only ever appended. A slot may be listed more than once.
+  void set_slot_watch(bool watch) {
+    watch_slots_ = watch;
+    written_slots_.clear();
+  }
+  std::vector<TriangleId> take_written_slots() { return std::exchange(written_slots_, {}); }
 
  private:
   // Algorithms, in core/src: triangulation.cpp (bookkeeping, batches),

@@ -105,6 +105,10 @@ class EditableTin {
   bool undo(std::uint64_t steps = 1);
   bool redo(std::uint64_t steps = 1);
 
+  // For a store of the core's slots (Triangulation::set_slot_watch).
+  void set_slot_watch(bool watch) { tin_.set_slot_watch(watch); }
+  std::vector<TriangleId> take_written_slots() { return tin_.take_written_slots(); }
+
   // --- Looking -------------------------------------------------------------
   const Triangulation& triangulation() const { return tin_; }
   std::size_t size() const { return tin_.vertex_count(); }

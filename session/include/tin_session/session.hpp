@@ -43,7 +43,6 @@
 #include <vector>
 
 #include "tin_editing/editable_tin.hpp"
-#include "tin_editing/mesh_mirror.hpp"
 #include "tin_io/geographic_frame.hpp"
 #include "tin_io/mesh.hpp"
 #include "tin_io/point_table.hpp"
@@ -117,12 +116,19 @@ class Session {
   io::Mesh mesh(std::optional<std::uint64_t> version = std::nullopt);
   SiteInfo info();
   // Where the last cold open (the first call, or one after another process's
-  // edit) spent its time: reading the points, the batch build of the TIN, and
-  // the triangle list it follows edits with.
+  // edit) spent its time: reading the stored slots (or, on a site without
+  // them, the points), opening the TIN from them (or the batch build), and
+  // (a build only) listing its slots.
   struct LoadTiming {
     double read_s = 0, build_s = 0, mirror_s = 0;
   };
   LoadTiming load_timing() const { return load_timing_; }
+
+  // The layout the site had when opened, when it was older and upgraded.
+  std::optional<std::int64_t> upgraded_layout() const {
+    if (site_.opened_layout() == kLayoutVersion) return std::nullopt;
+    return site_.opened_layout();
+  }
 
   // The live point ids of the current version with their points, sorted by id.
   std::vector<std::pair<std::string, PointState>> points();
@@ -134,6 +140,8 @@ class Session {
   void load(bool journal);
   void ensure_loaded(bool journal = false);
   void move_to(std::uint64_t target, Edit& edit);
+  void store_slots();
+  void insert_triangle(const std::array<VertexId, 3>& triangle);
 
   std::filesystem::path path_;
   Site site_;

@@ -18,6 +18,13 @@
 //   tin_history  one row per version: time, command, counts, kind, target
 //   tin_changes  per version, the point changes that lead to it from the
 //                version before: id, the point before and after (NULL: absent)
+//   tin_slots    the current version's TIN as the core's slots, in pages of
+//                kSlotsPerPage (SlotPage), so that a command opens the TIN
+//                without rebuilding it and writes back only the pages its
+//                edit changed; id = kind << 32 | page number
+//   tin_slot_counts  how many vertex and triangle slots the pages hold (no
+//                row: the slots are not stored yet, the TIN is built from
+//                the points and its slots written at the next edit)
 //
 // Every edit is one SQLite transaction, taken with BEGIN IMMEDIATE (the
 // write lock) before anything is read, so two editors never interleave. The
@@ -34,6 +41,7 @@
 //   not a GeoPackage (application_id is 0x...)
 //   not a tin site (no tin_layout table)
 //   site layout version N is not this tin's (M): refusing to read it
+//   cannot upgrade the site from layout 1: the backup BACKUP exists already
 //   the file is corrupt (SQLITE MESSAGE)                    (any read)
 //   site is locked by another edit                          (Kind::locked)
 #pragma once
@@ -43,7 +51,9 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tin_session/geopackage_geometry.hpp"
@@ -51,7 +61,9 @@
 
 namespace tin::session {
 
-inline constexpr std::int64_t kLayoutVersion = 1;
+// Layout 2 added tin_slots and tin_slot_counts; a layout 1 site is upgraded
+// on opening (after a copy of it is kept, see Site::Site).
+inline constexpr std::int64_t kLayoutVersion = 2;
 inline constexpr std::int32_t kApplicationIdGpkg = 0x47504B47;  // 'GPKG'
 inline constexpr std::int32_t kGeoPackageVersion = 10300;
 
@@ -93,6 +105,18 @@ struct SiteState {
   std::uint64_t generation = 0;
 };
 
+// The stored slots: how many, and one page of them.
+struct SlotCounts {
+  std::uint64_t vertex_slots = 0, triangle_slots = 0;
+};
+enum class SlotKind : std::int64_t { vertices = 0, triangles = 1 };
+// Slots per page: a vertex page is 32 KiB (x, y, z, fid: little-endian
+// doubles and an int64), a triangle page 24 KiB (three uint32 corners, then
+// three uint32 neighbours, 0xFFFFFFFF for none; frame vertices keep the
+// core's handles).
+inline constexpr std::uint32_t kSlotsPerPage = 1024;
+inline constexpr std::size_t kVertexSlotBytes = 32, kTriangleSlotBytes = 24;
+
 class Site {
  public:
   // How long a writer waits for another's lock: a short while, or (wait) an hour.
@@ -104,8 +128,16 @@ class Site {
   // which the creator calls once it has written the first points and
   // triangles (in the same transaction).
   static void create(const std::filesystem::path& path, const SiteCrs& crs, const std::string& frame_text);
-  // Opens an existing site, checking that it is one of this layout.
+  // Opens an existing site, checking that it is one of this layout. A site
+  // of layout 1 is upgraded first: copied to upgrade_backup(path) (which
+  // must not exist), then given the slot tables in one transaction; its TIN
+  // is built from the points until the next edit stores the slots.
   Site(const std::filesystem::path& path, bool wait_for_lock = false);
+  static std::filesystem::path upgrade_backup(const std::filesystem::path& path) {
+    return path.string() + ".layout-1.bak";
+  }
+  // The layout the site had when it was opened (1: it was upgraded).
+  std::int64_t opened_layout() const { return opened_layout_; }
 
   const std::string& name() const { return db_.name(); }
   Database& database() { return db_; }
@@ -126,6 +158,18 @@ class Site {
   std::size_t triangle_count();
   // Calls `each` for every point, in fid order.
   void read_points(const std::function<void(std::int64_t fid, const std::string& id, const PointState&)>& each);
+
+  // One point by its id or by its fid (none: no such point).
+  std::optional<std::int64_t> fid_of(const std::string& id);
+  std::optional<std::pair<std::string, PointState>> point_of_fid(std::int64_t fid);
+
+  // --- The stored slots ------------------------------------------------------
+  std::optional<SlotCounts> slot_counts();
+  void set_slot_counts(const SlotCounts& counts);
+  // Calls `each` for every stored page of `kind`, in page order.
+  void read_slot_pages(SlotKind kind,
+                       const std::function<void(std::uint32_t page, std::span<const std::uint8_t> data)>& each);
+  void write_slot_page(SlotKind kind, std::uint32_t page, std::span<const std::uint8_t> data);
 
   // --- The layers ----------------------------------------------------------
   std::int64_t insert_point(const std::string& id, const PointState& point);
@@ -148,10 +192,12 @@ class Site {
 
  private:
   void check_layout();
+  void upgrade_from_layout_1();
   Statement& cached(int slot, const char* sql);
 
   Database db_;
   std::int32_t srs_id_ = -1;
+  std::int64_t opened_layout_ = kLayoutVersion;
   std::vector<std::optional<Statement>> statements_;
 };
 
