@@ -21,12 +21,7 @@ Options options_for(LocateMethod method, RemovalMethod removal) {
   return options;
 }
 
-std::vector<VertexId> live_vertices(const Triangulation& t) {
-  std::vector<VertexId> live;
-  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
-    if (t.is_live(VertexId(v))) live.push_back(VertexId(v));
-  return live;
-}
+using testing::live_vertices;
 
 // Runs the same random updates on both triangulations and compares them after each.
 void expect_same_as_paper(const std::vector<Point2>& points, LocateMethod method, std::uint64_t seed,

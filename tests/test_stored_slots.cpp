@@ -58,12 +58,7 @@ Options with(LocateMethod method) {
   return options;
 }
 
-std::vector<VertexId> live_vertices(const Triangulation& t) {
-  std::vector<VertexId> live;
-  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
-    if (t.is_live(VertexId(v))) live.push_back(VertexId(v));
-  return live;
-}
+using testing::live_vertices;
 
 void expect_same(const Triangulation& a, const Triangulation& b) {
   ASSERT_EQ(a.vertex_slot_count(), b.vertex_slot_count());

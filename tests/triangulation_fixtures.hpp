@@ -49,6 +49,14 @@ inline std::set<Triple> triangle_set(const Triangulation& t) {
   return result;
 }
 
+// The live vertices, in handle order.
+inline std::vector<VertexId> live_vertices(const Triangulation& t) {
+  std::vector<VertexId> live;
+  for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+    if (t.is_live(VertexId(v))) live.push_back(VertexId(v));
+  return live;
+}
+
 // A triangulation built from one batch, with the batch's result.
 struct Built {
   Triangulation tin;

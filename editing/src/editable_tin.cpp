@@ -46,12 +46,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   row_of_vertex_.resize(tin_.vertex_slot_count());
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!repeated[i]) name_vertex(batch.vertex_of_input[i], points[i]);
-  versions_.clear();
-  versions_.push_back({tin_.version(), {}});
-  first_version_ = 0;
-  current_ = 0;
-  batch_depth_ = 0;
-  notify(/*rebuilt=*/true);
+  start_history();
   return duplicates;
 }
 
@@ -65,6 +60,11 @@ void EditableTin::adopt(Triangulation tin, const KeyDirectory& directory) {
   named_from_ = static_cast<std::uint32_t>(tin_.vertex_slot_count());
   key_of_vertex_.clear();
   row_of_vertex_.clear();
+  start_history();
+}
+
+// The TIN as it is now is version 0, the only one: observers start from it whole.
+void EditableTin::start_history() {
   versions_.clear();
   versions_.push_back({tin_.version(), {}});
   first_version_ = 0;

@@ -147,6 +147,7 @@ class EditableTin {
   void notify(bool rebuilt = false) {
     if (observer_) observer_(observer_context_, tin_, rebuilt);
   }
+  void start_history();
   void open_version();
   void close_version();
   void set_key(const PointKey& key, VertexId v);
