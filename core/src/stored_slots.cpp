@@ -33,9 +33,9 @@ std::optional<Triangulation> refuse(std::string* problem, const Parts&... parts)
 
 }  // namespace
 
-std::optional<Triangulation> Triangulation::open_slots(Options options, std::span<const Point2> points,
-                                                       std::span<const double> elevations,
-                                                       std::span<const TriangleRecord> triangles,
+std::optional<Triangulation> Triangulation::open_slots(Options options, std::vector<Point2> points,
+                                                       std::vector<double> elevations,
+                                                       std::vector<TriangleRecord> triangles,
                                                        std::string* problem) {
   if (elevations.size() != points.size())
     return refuse(problem, points.size(), " vertex slots but ", elevations.size(), " elevations");
@@ -54,10 +54,7 @@ std::optional<Triangulation> Triangulation::open_slots(Options options, std::spa
   const FramePredicates predicates(points);
 
   Triangulation tin(options);
-  tin.triangles_.assign(triangles.begin(), triangles.end());
   tin.free_triangles_.clear();
-  tin.points_.assign(points.begin(), points.end());
-  tin.elevations_.assign(elevations.begin(), elevations.end());
   tin.vertex_triangle_.assign(n, TriangleId::none());
   // Each slot alone first (its corners), then each with its neighbours, so
   // that a garbled slot is named as such rather than by its neighbours.
@@ -74,8 +71,7 @@ std::optional<Triangulation> Triangulation::open_slots(Options options, std::spa
   for (std::size_t s = 0; s < triangles.size(); ++s) {
     const TriangleRecord& r = triangles[s];
     if (is_dead(s)) {
-      tin.triangles_[s] = {{VertexId::none(), VertexId::none(), VertexId::none()},
-                           {TriangleId::none(), TriangleId::none(), TriangleId::none()}};
+      triangles[s].neighbours = {TriangleId::none(), TriangleId::none(), TriangleId::none()};
       tin.free_triangles_.push_back(TriangleId(std::uint32_t(s)));
       continue;
     }
@@ -105,6 +101,9 @@ std::optional<Triangulation> Triangulation::open_slots(Options options, std::spa
     return refuse(problem, frame_edges, " edges between frame vertices, not the frame's 3");
   tin.live_vertex_count_ = 0;
   for (std::size_t v = 0; v < n; ++v) tin.live_vertex_count_ += !tin.vertex_triangle_[v].is_none();
+  tin.triangles_ = std::move(triangles);
+  tin.points_ = std::move(points);
+  tin.elevations_ = std::move(elevations);
   // With every neighbour pair consistent, the records are a surface whose
   // only boundary is the frame's triangle; Euler's formula for a disc with
   // n + 3 vertices fails for a second component, a handle or a vertex whose
@@ -113,8 +112,8 @@ std::optional<Triangulation> Triangulation::open_slots(Options options, std::spa
     return refuse(problem, live, " live triangles, Euler's formula wants ", 2 * tin.live_vertex_count_ + 1);
 
   tin.last_triangle_ = TriangleId::none();
-  for (std::size_t s = 0; s < triangles.size() && tin.last_triangle_.is_none(); ++s)
-    if (!is_dead(s)) tin.last_triangle_ = TriangleId(std::uint32_t(s));
+  for (std::size_t s = 0; s < tin.triangles_.size() && tin.last_triangle_.is_none(); ++s)
+    if (tin.is_live(TriangleId(std::uint32_t(s)))) tin.last_triangle_ = TriangleId(std::uint32_t(s));
   if (tin.last_triangle_.is_none()) return refuse(problem, "no live triangle");
   // A fresh DAG for the live points is what a reorganization makes
   // (Section 4), its leaves matched to these slots by edge.

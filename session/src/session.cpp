@@ -278,9 +278,11 @@ void Session::load(bool journal) {
     });
     load_timing_.read_s = seconds_since(read_start);
     const auto build_start = Clock::now();
+    memory->stored_corners.resize(triangle_slots);
+    for (std::size_t slot = 0; slot < triangle_slots; ++slot) memory->stored_corners[slot] = records[slot].vertices;
     std::string problem;
-    std::optional<Triangulation> opened =
-        Triangulation::open_slots(tin_options(journal), points, elevations, records, &problem);
+    std::optional<Triangulation> opened = Triangulation::open_slots(
+        tin_options(journal), std::move(points), std::move(elevations), std::move(records), &problem);
     if (!opened) throw corrupt(problem);
     std::int64_t largest_fid = 0;
     for (std::uint32_t v = 0; v < vertex_slots; ++v)
@@ -294,8 +296,6 @@ void Session::load(bool journal) {
         memory->vertex_of_fid[std::size_t(fid)] = v;
       }
     memory->tin.adopt(std::move(*opened), *memory);
-    memory->stored_corners.resize(triangle_slots);
-    for (std::size_t slot = 0; slot < triangle_slots; ++slot) memory->stored_corners[slot] = records[slot].vertices;
     memory->stored_vertex_slots = vertex_slots;
     memory->slots_stored = true;
     load_timing_.build_s = seconds_since(build_start);

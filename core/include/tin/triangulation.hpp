@@ -265,9 +265,10 @@ class Triangulation {
   // than the frame's three, or counts against Euler's formula. The
   // empty-circle property is not checked here (validate() does, in O(n)
   // exact in-circle tests).
-  static std::optional<Triangulation> open_slots(Options options, std::span<const Point2> points,
-                                                 std::span<const double> elevations,
-                                                 std::span<const TriangleRecord> triangles,
+  // The arrays are taken over (a caller that keeps its own passes copies).
+  static std::optional<Triangulation> open_slots(Options options, std::vector<Point2> points,
+                                                 std::vector<double> elevations,
+                                                 std::vector<TriangleRecord> triangles,
                                                  std::string* problem = nullptr);
   // For such a store, while watching: the triangle slots whose records were
   // written (made, reused, released, or given a new neighbour) since the
