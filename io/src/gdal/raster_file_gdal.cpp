@@ -1,4 +1,7 @@
-#include "tin_io/raster.hpp"
+// The GDAL half of raster.hpp: writing a grid with GTiff or AAIGrid, reading
+// any raster; the formats' names and the atomic replacement are tin_io's
+// (raster_file.cpp).
+#include "module_formats.hpp"
 
 #include <memory>
 #include <string>
@@ -8,10 +11,9 @@
 #include <ogr_spatialref.h>
 
 #include "gdal_session.hpp"
-#include "tin_io/atomic_file.hpp"
 #include "tin_io/errors.hpp"
 
-namespace tin::io {
+namespace tin::io::gdal {
 namespace {
 
 using detail::DatasetHandle;
@@ -21,14 +23,7 @@ using detail::GdalQuiet;
   throw WriteError(path.string() + ": " + reason);
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return ext;
-}
-
-// The grid in a GDAL dataset of the given driver at `path`.
+// The grid in a GDAL dataset.
 void fill_dataset(GDALDataset& dataset, const Raster& raster, const std::filesystem::path& target) {
   double transform[6] = {raster.west, raster.cell_size, 0.0, raster.north, 0.0, -raster.cell_size};
   if (dataset.SetGeoTransform(transform) != CE_None)
@@ -47,8 +42,10 @@ void fill_dataset(GDALDataset& dataset, const Raster& raster, const std::filesys
     fail(target, "cannot write the cells: " + GdalQuiet::last_error("GDAL error"));
 }
 
-void write_with_gdal(const std::filesystem::path& temporary, const std::filesystem::path& target, const Raster& raster,
-                     RasterFormat format) {
+}  // namespace
+
+void write_raster(const std::filesystem::path& temporary, const std::filesystem::path& target, const Raster& raster,
+                  RasterFormat format) {
   const GdalQuiet quiet;
   GDALDriverManager* drivers = GetGDALDriverManager();
   const int columns = static_cast<int>(raster.columns), rows = static_cast<int>(raster.rows);
@@ -83,40 +80,6 @@ void write_with_gdal(const std::filesystem::path& temporary, const std::filesyst
   if (CPLGetLastErrorType() >= CE_Failure) fail(target, "cannot close raster: " + GdalQuiet::last_error("GDAL error"));
 }
 
-}  // namespace
-
-std::optional<RasterFormat> raster_format_from_path(const std::filesystem::path& path) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".asc") return RasterFormat::esri_ascii;
-  if (ext == ".tif" || ext == ".tiff") return RasterFormat::geotiff;
-  return std::nullopt;
-}
-
-std::optional<RasterFormat> raster_format_from_name(std::string_view name) {
-  if (name == "aaigrid") return RasterFormat::esri_ascii;
-  if (name == "gtiff") return RasterFormat::geotiff;
-  return std::nullopt;
-}
-
-std::string_view supported_raster_extensions() { return ".asc, .tif, .tiff"; }
-
-void write_raster(const std::filesystem::path& path, const Raster& raster, RasterFormat format) {
-  if (raster.columns == 0 || raster.rows == 0) fail(path, "an empty raster (0 columns or rows) cannot be written");
-  if (raster.columns > 0x7fffffff || raster.rows > 0x7fffffff || raster.values.size() != raster.columns * raster.rows)
-    fail(path, "the raster's size does not fit GDAL");
-  write_file_atomically_by_name(path, [&](const std::filesystem::path& temporary) {
-    write_with_gdal(temporary, path, raster, format);
-  });
-}
-
-void write_raster(const std::filesystem::path& path, const Raster& raster) {
-  const auto format = raster_format_from_path(path);
-  if (!format)
-    fail(path, "unknown raster format extension '" + path.extension().string() + "' (supported: " +
-                   std::string(supported_raster_extensions()) + ")");
-  write_raster(path, raster, *format);
-}
-
 Raster read_raster(const std::filesystem::path& path) {
   const std::string name = path.string();
   detail::require_readable(path);
@@ -149,4 +112,4 @@ Raster read_raster(const std::filesystem::path& path) {
   return raster;
 }
 
-}  // namespace tin::io
+}  // namespace tin::io::gdal

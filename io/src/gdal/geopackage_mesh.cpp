@@ -13,10 +13,15 @@
 #include <ogr_spatialref.h>
 
 #include "gdal_session.hpp"
-#include "mesh_formats.hpp"
+#include "module_formats.hpp"
 #include "tin_io/errors.hpp"
 
-namespace tin::io::detail {
+namespace tin::io::gdal {
+
+using detail::crs_wkt_of;
+using detail::DatasetHandle;
+using detail::GdalQuiet;
+
 namespace {
 
 [[noreturn]] void write_fail(const std::filesystem::path& target, const std::string& reason) {
@@ -183,4 +188,4 @@ Mesh read_geopackage(const std::filesystem::path& path) {
   return mesh;
 }
 
-}  // namespace tin::io::detail
+}  // namespace tin::io::gdal

@@ -1,4 +1,4 @@
-#include "tin_io/ogr_point_reader.hpp"
+#include "module_formats.hpp"
 
 #include <cpl_conv.h>
 #include <ogr_api.h>
@@ -12,7 +12,7 @@
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
 
-namespace tin::io {
+namespace tin::io::gdal {
 namespace {
 
 // Owns a feature handle.
@@ -139,8 +139,8 @@ class LayerReader {
 
 }  // namespace
 
-PointTable read_ogr_points(const std::filesystem::path& path, const OgrReadOptions& options) {
+PointTable read_layer_points(const std::filesystem::path& path, const OgrReadOptions& options) {
   return detail::guard_reader(path.string(), [&] { return LayerReader(path, options).run(); });
 }
 
-}  // namespace tin::io
+}  // namespace tin::io::gdal

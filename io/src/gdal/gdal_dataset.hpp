@@ -1,6 +1,6 @@
-// Internal: opening a dataset with GDAL for the raster and vector readers.
-// GDAL's drivers are registered once; its messages are kept from the terminal
-// while a reader runs and end up in the ParseError instead.
+// Internal to the GDAL module: opening a dataset with GDAL for the raster and
+// vector readers. GDAL's messages are kept from the terminal while a reader
+// runs and end up in the ParseError instead.
 #pragma once
 
 #include <gdal.h>

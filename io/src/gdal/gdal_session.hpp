@@ -1,7 +1,7 @@
-// Internal: what every use of GDAL in io/ needs. GDAL's drivers are
-// registered once; while a GdalQuiet is alive GDAL's messages are kept from
-// stderr (they come back, worded by io/, in the exceptions) and the last one
-// can be asked for.
+// Internal to the GDAL module: what every use of GDAL in io/ needs (the
+// drivers are registered when the module loads, module_entry.cpp). While a
+// GdalQuiet is alive GDAL's messages are kept from stderr (they come back,
+// worded by io/, in the exceptions) and the last one can be asked for.
 #pragma once
 
 #include <filesystem>
@@ -16,8 +16,6 @@
 #include "text_scan.hpp"
 
 namespace tin::io::detail {
-
-void register_gdal_drivers();
 
 // Closes a dataset (and so flushes it) when the handle goes.
 struct DatasetCloser {
@@ -35,7 +33,6 @@ std::string crs_wkt_of(const OGRSpatialReference* srs);
 class GdalQuiet {
  public:
   GdalQuiet() {
-    register_gdal_drivers();
     CPLPushErrorHandler(CPLQuietErrorHandler);
     CPLErrorReset();
   }

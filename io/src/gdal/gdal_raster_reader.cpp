@@ -1,4 +1,4 @@
-#include "tin_io/gdal_raster_reader.hpp"
+#include "module_formats.hpp"
 
 #include <array>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
 
-namespace tin::io {
+namespace tin::io::gdal {
 namespace {
 
 PointTable read_impl(const std::filesystem::path& path) {
@@ -70,8 +70,8 @@ PointTable read_impl(const std::filesystem::path& path) {
 
 }  // namespace
 
-PointTable read_gdal_raster(const std::filesystem::path& path) {
+PointTable read_raster_points(const std::filesystem::path& path) {
   return detail::guard_reader(path.string(), [&] { return read_impl(path); });
 }
 
-}  // namespace tin::io
+}  // namespace tin::io::gdal

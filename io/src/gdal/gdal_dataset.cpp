@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 
 #include <cerrno>
-#include <mutex>
 #include <system_error>
 
 #include "tin_io/errors.hpp"
@@ -17,8 +16,6 @@ std::string gdal_last_error() {
 }
 
 GdalDataset::GdalDataset(const std::filesystem::path& path, unsigned kind, const char* what) {
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
   const std::string name = path.string();
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
