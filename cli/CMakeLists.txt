@@ -21,3 +21,6 @@ add_executable(tin
 )
 target_include_directories(tin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tin PRIVATE tin_core tin_editing tin_io tin_experiments tin_verify tin_session)
+# Installed as PREFIX/bin/tin, where it finds the GDAL module in
+# PREFIX/lib/tin/ (io/CMakeLists.txt).
+install(TARGETS tin RUNTIME DESTINATION bin)

@@ -13,3 +13,9 @@ add_dependencies(test_cli_geographic tin tin-datagen)
 tin_add_test(test_cli_formats SOURCES test_cli_formats.cpp LIBS tin_io)
 target_compile_definitions(test_cli_formats PRIVATE TIN_EXECUTABLE="$<TARGET_FILE:tin>")
 add_dependencies(test_cli_formats tin)
+# GDAL as a module loaded on first use: commands without a GDAL format never
+# load it (the loader's trace), the GDAL formats through it, and the message
+# without it.
+tin_add_test(test_cli_gdal_module SOURCES test_cli_gdal_module.cpp)
+target_compile_definitions(test_cli_gdal_module PRIVATE TIN_EXECUTABLE="$<TARGET_FILE:tin>")
+add_dependencies(test_cli_gdal_module tin)

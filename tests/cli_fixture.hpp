@@ -44,9 +44,11 @@ class Cli : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
-  Outcome run(const std::string& arguments) {
+  // `environment`: variable assignments for tin alone, e.g. "LD_DEBUG=libs".
+  Outcome run(const std::string& arguments, const std::string& environment = "") {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string(TIN_EXECUTABLE) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    const std::string command = environment + " " + std::string(TIN_EXECUTABLE) + " " + arguments + " >" +
+                                out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     return {WEXITSTATUS(status), slurp(out), slurp(err)};
   }
