@@ -21,6 +21,8 @@
 //   PATH: cell 7 (row 1, column 2) has a non-finite coordinate   (an extreme geotransform, scale or offset)
 //   PATH: no valid cells: all 12 cells are nodata
 //   PATH: out of memory while reading points
+//   PATH: reading a raster needs GDAL, and the GDAL module (MODULE) could not be loaded: REASON
+//         (GDAL is a module loaded by the first call; see io/src/gdal_module.hpp)
 #pragma once
 
 #include <filesystem>

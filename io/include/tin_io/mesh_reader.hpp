@@ -92,6 +92,8 @@
 //         PATH: layer 'triangles', feature 5: not a polygon
 //         PATH: layer 'triangles', feature 5: not a triangle (a closed ring of 4 points)
 //         PATH: layer 'triangles', feature 5: a corner that is not in layer 'points'
+//         PATH: reading a GeoPackage needs GDAL, and the GDAL module (MODULE) could not be loaded: REASON
+//               (GDAL is a module loaded on first use, see io/src/gdal_module.hpp)
 // Text quoted from the input is shown through printable() (text_scan.hpp):
 // control bytes and bytes that are not UTF-8 appear as \xNN.
 //   OBJ:  PATH:LINE: expected 3 coordinates after 'v', found 2

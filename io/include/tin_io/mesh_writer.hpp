@@ -55,6 +55,8 @@
 //   PATH: too many vertices for PLY 'int' indices
 //   PATH: the coordinate reference system is not understood by GDAL   (.gpkg)
 //   PATH: cannot create GeoPackage: <GDAL's message>                   (.gpkg)
+//   PATH: writing a GeoPackage needs GDAL, and the GDAL module (MODULE) could not be loaded: REASON
+//         (.gpkg: GDAL is a module loaded on first use, see io/src/gdal_module.hpp)
 //   and the failures listed in atomic_file.hpp.
 // The mesh is checked before anything is created on disk.
 #pragma once

@@ -25,6 +25,8 @@
 //   PATH:FEATURE: feature 3 has a non-finite coordinate
 //   PATH: no points in input
 //   PATH: out of memory while reading points
+//   PATH: reading a vector layer needs GDAL, and the GDAL module (MODULE) could not be loaded: REASON
+//         (GDAL is a module loaded by the first call; see io/src/gdal_module.hpp)
 #pragma once
 
 #include <filesystem>

@@ -17,8 +17,11 @@
 //   PATH: unknown raster format extension '.png' (supported: .asc, .tif, .tiff)
 //   PATH: an empty raster (0 columns or rows) cannot be written
 //   PATH: cannot create raster: <GDAL's message>
+//   PATH: writing a GeoTIFF needs GDAL, and the GDAL module (MODULE) could not be loaded: REASON
+//         (also "writing an ESRI ASCII grid"; GDAL is a module loaded on first use, io/src/gdal_module.hpp)
 // Reading (any GDAL raster, band 1, as doubles; ESRI grids too) throws ParseError "PATH: cannot open as
-// a raster: <GDAL's message>" or "PATH: the raster's rows are not north-up".
+// a raster: <GDAL's message>", "PATH: the raster's rows are not north-up" or
+// "PATH: reading a raster needs GDAL, and the GDAL module ...", as above.
 #pragma once
 
 #include <cstddef>
