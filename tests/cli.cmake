@@ -15,7 +15,16 @@ target_compile_definitions(test_cli_formats PRIVATE TIN_EXECUTABLE="$<TARGET_FIL
 add_dependencies(test_cli_formats tin)
 # GDAL as a module loaded on first use: commands without a GDAL format never
 # load it (the loader's trace), the GDAL formats through it, and the message
-# without it.
+# without it, or with a stand-in of another interface version or without the
+# entry symbol.
 tin_add_test(test_cli_gdal_module SOURCES test_cli_gdal_module.cpp)
-target_compile_definitions(test_cli_gdal_module PRIVATE TIN_EXECUTABLE="$<TARGET_FILE:tin>")
-add_dependencies(test_cli_gdal_module tin)
+add_library(gdal_module_stale MODULE gdal_module_stand_in.cpp)
+add_library(gdal_module_without_entry MODULE gdal_module_stand_in.cpp)
+target_compile_definitions(gdal_module_without_entry PRIVATE TIN_STAND_IN_WITHOUT_ENTRY)
+foreach(target test_cli_gdal_module gdal_module_stale gdal_module_without_entry)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/io/src ${PROJECT_SOURCE_DIR}/io/include)
+endforeach()
+target_compile_definitions(test_cli_gdal_module PRIVATE TIN_EXECUTABLE="$<TARGET_FILE:tin>"
+                                                        TIN_STALE_MODULE="$<TARGET_FILE:gdal_module_stale>"
+                                                        TIN_MODULE_WITHOUT_ENTRY="$<TARGET_FILE:gdal_module_without_entry>")
+add_dependencies(test_cli_gdal_module tin gdal_module_stale gdal_module_without_entry)

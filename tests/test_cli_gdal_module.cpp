@@ -3,12 +3,14 @@
 // loader's own trace, LD_DEBUG=libs, is the witness, and a GDAL format in
 // the same trace shows that it would see GDAL), the GDAL formats still work
 // through the CLI, and without the module they fail with the documented
-// message while every other format keeps working.
+// message while every other format keeps working; a module of another
+// interface version, or a file that is no module, is refused with its reason.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "cli_fixture.hpp"
+#include "gdal_module_interface.hpp"
 
 namespace {
 
@@ -123,6 +125,22 @@ TEST_F(GdalModule, AFileThatIsNoModuleIsReportedWithTheLoadersReason) {
                                ": reading a GeoPackage needs GDAL, and the GDAL module (" + bogus.string() +
                                ") could not be loaded: " + bogus.string() + ": invalid ELF header\n";
   EXPECT_EQ(r.err, expected);
+}
+
+TEST_F(GdalModule, AModuleOfAnotherVersionOrWithoutTheEntryIsRefused) {
+  const fs::path stale = TIN_STALE_MODULE, without_entry = TIN_MODULE_WITHOUT_ENTRY;
+  const std::string doing = ": reading a raster needs GDAL, and the GDAL module (";
+  const auto version = tin::io::detail::gdal_module_interface_version;
+  Outcome r = run("build " + raster_.string() + " -o " + (dir_ / "r.off").string(), without(stale));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: " + raster_.string() + doing + stale.string() +
+                       ") could not be loaded: it has interface version " + std::to_string(version + 1) +
+                       ", this tin needs version " + std::to_string(version) + "\n");
+  r = run("build " + raster_.string() + " -o " + (dir_ / "r.off").string(), without(without_entry));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: " + raster_.string() + doing + without_entry.string() + ") could not be loaded: " +
+                       without_entry.string() + ": undefined symbol: tin_io_gdal_table\n");
+  EXPECT_FALSE(fs::exists(dir_ / "r.off"));
 }
 
 }  // namespace
