@@ -1,6 +1,7 @@
 // Internal: the GDAL module, loaded on first use. Where it is looked for, in
 // this order:
-//   $TIN_GDAL_MODULE, when set and not empty: that file and no other;
+//   $TIN_GDAL_MODULE, when set and not empty: that file and no other (a
+//     name without a '/' is searched for as dlopen() does);
 //   EXE/../lib/tin/libtin_io_gdal.so, EXE the directory of /proc/self/exe
 //     (the install layout, PREFIX/bin/tin and PREFIX/lib/tin/, and the build
 //     tree's, build/bin/ and build/lib/tin/);

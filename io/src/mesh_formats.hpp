@@ -16,9 +16,10 @@ namespace tin::io::detail {
 void write_landxml(std::ostream& os, const MeshView& mesh, std::string_view surface_name);
 Mesh parse_landxml(std::string_view text, const std::string& name_for_errors);
 
-// GeoPackage through GDAL (geopackage_mesh.cpp). The writer creates `path`
-// (a temporary of write_file_atomically_by_name); errors are WriteError about
-// `target`. The reader throws ParseError.
+// GeoPackage through GDAL (gdal_formats.cpp, calling the GDAL module's
+// gdal/geopackage_mesh.cpp). The writer creates `path` (a temporary of
+// write_file_atomically_by_name); errors are WriteError about `target`. The
+// reader throws ParseError.
 void write_geopackage(const std::filesystem::path& path, const std::filesystem::path& target, const MeshView& mesh);
 Mesh read_geopackage(const std::filesystem::path& path);
 

@@ -1,6 +1,6 @@
 // The GDAL half of raster.hpp: writing a grid with GTiff or AAIGrid, reading
 // any raster; the formats' names and the atomic replacement are tin_io's
-// (raster_file.cpp).
+// (raster_format.cpp, gdal_formats.cpp).
 #include "module_formats.hpp"
 
 #include <memory>
