@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "grid_points.hpp"
 #include "tin/triangulation.hpp"
 
 #ifndef TIN_BENCH_BUILD_TYPE
@@ -344,15 +345,6 @@ std::vector<tin::Point2> gaussian_points(std::size_t n, std::uint64_t seed) {
     p.x = normal(random);
     p.y = normal(random);
   }
-  return points;
-}
-
-// side x side integer points, row by row: every unit square is cocircular.
-std::vector<tin::Point2> grid_points(std::size_t side) {
-  std::vector<tin::Point2> points;
-  points.reserve(side * side);
-  for (std::size_t y = 0; y < side; ++y)
-    for (std::size_t x = 0; x < side; ++x) points.push_back({double(x), double(y)});
   return points;
 }
 

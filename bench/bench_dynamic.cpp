@@ -2,9 +2,11 @@
 // sequence and restore(), against CGAL's Delaunay_triangulation_2 (plain and
 // with Triangulation_hierarchy_2) on the same sequences in the same run.
 //
-//   tin-bench-dynamic [--quick] [--reps R] [--json PATH] [--write-steady-script DIR]
+//   tin-bench-dynamic [--quick] [--deletion] [--reps R] [--json PATH] [--write-steady-script DIR]
 //
-// 1. deletion: remove 10% of n points (random vertices) from a built TIN.
+// 1. deletion: remove 10% of n points (random vertices) from a built TIN, on
+//    uniform points and on an integer grid (cocircular everywhere), at 10^5
+//    and 10^6 (--quick: 10^5 only); --deletion runs this part alone.
 // 2. steady state: n live points, then m operations alternating a removal of
 //    a random live point and the insertion of a new uniform point.
 // 3. pathological (Section 3): insert and delete the same point N times next
@@ -27,6 +29,7 @@
 #include <tuple>
 #include <vector>
 
+#include "grid_points.hpp"
 #include "tin/triangulation.hpp"
 
 namespace {
@@ -83,15 +86,15 @@ tin::Options ours(tin::LocateMethod locate, bool journal, bool reorganize = true
 }
 
 // 1. Remove 10% of the points, in a random order of vertices.
-void deletion(std::size_t n) {
-  const auto points = uniform_points(n, 1);
+void deletion(const std::vector<tin::Point2>& points, const std::string& set) {
+  const std::size_t n = points.size();
   std::mt19937_64 random(2);
   std::vector<std::size_t> victims(n / 10);
   for (auto& v : victims) v = random() % n;
   std::sort(victims.begin(), victims.end());
   victims.erase(std::unique(victims.begin(), victims.end()), victims.end());
   std::shuffle(victims.begin(), victims.end(), random);
-  const std::string name = "delete 10% of " + std::to_string(n);
+  const std::string name = "delete 10% of " + std::to_string(n) + " " + set;
   const double cgal_ns = best_of([&] {
     CgalIndexed dt;
     std::vector<std::pair<Kernel::Point_2, std::size_t>> indexed;
@@ -255,24 +258,31 @@ void pathological(std::size_t n, std::size_t repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
+  bool quick = false, deletion_only = false;
   std::string json = "bench-dynamic.json";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
+    else if (arg == "--deletion") deletion_only = true;
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
     else if (arg == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--write-steady-script" && i + 1 < argc) {
       write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]);
       return 0;
     } else {
-      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
+      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
     }
   }
-  deletion(quick ? 100000 : 1000000);
-  steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000);
-  pathological(quick ? 1000 : 10000, quick ? 5000 : 20000);
+  for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
+    if (quick && n > 100000) break;
+    deletion(uniform_points(n, 1), "uniform");
+    deletion(grid_points(n == 100000 ? 316 : 1000), "grid");
+  }
+  if (!deletion_only) {
+    steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000);
+    pathological(quick ? 1000 : 10000, quick ? 5000 : 20000);
+  }
   std::ofstream out(json);
   out << "{\"rows\": [\n";
   for (std::size_t i = 0; i < rows.size(); ++i)

@@ -7,6 +7,8 @@ add_library(tin_core
   src/triangulation.cpp
   src/insertion.cpp
   src/removal.cpp
+  src/removal_ears.cpp
+  src/removal_unswap.cpp
   src/journal.cpp
   src/history.cpp
   src/point_location.cpp

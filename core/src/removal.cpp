@@ -158,23 +158,35 @@ bool Triangulation::remove(VertexId p) {
   return true;
 }
 
+void Triangulation::gather_star(VertexId p) {
+  RemovalScratch& scratch = *removal_scratch_;
+  std::vector<VertexId>& gamma = scratch.gamma;
+  gamma.clear();
+  scratch.fan.clear();
+  scratch.outer.clear();
+  const TriangleId start = vertex_triangle_[p.value()];
+  TriangleId t = start;
+  do {
+    const TriangleRecord& record = triangles_[t.value()];
+    const int k = record.vertices[0] == p ? 0 : (record.vertices[1] == p ? 1 : 2);
+    gamma.push_back(record.vertices[(k + 1) % 3]);
+    scratch.fan.push_back(t);
+    scratch.outer.push_back(record.neighbours[k]);
+    t = record.neighbours[(k + 1) % 3];
+  } while (t != start);
+  // Which neighbour of each outer triangle is the star's: read now, before any
+  // slot is rewritten (an outer triangle may border two star triangles).
+  scratch.outer_index.resize(gamma.size());
+  for (std::size_t i = 0; i < gamma.size(); ++i)
+    scratch.outer_index[i] = scratch.outer[i].is_none() ? -1 : index_of_neighbour(scratch.outer[i], scratch.fan[i]);
+}
+
 void Triangulation::remove_vertex(VertexId p) {
   if (!removal_scratch_) removal_scratch_ = std::make_unique<RemovalScratch>();
   RemovalScratch& scratch = *removal_scratch_;
   // Gamma and the star triangles, counter-clockwise around p.
-  std::vector<VertexId>& gamma = scratch.gamma;
-  gamma.clear();
-  scratch.fan.clear();
-  {
-    const TriangleId start = vertex_triangle_[p.value()];
-    TriangleId t = start;
-    do {
-      const int k = index_of_vertex(t, p);
-      gamma.push_back(triangles_[t.value()].vertices[(k + 1) % 3]);
-      scratch.fan.push_back(t);
-      t = triangles_[t.value()].neighbours[(k + 1) % 3];
-    } while (t != start);
-  }
+  gather_star(p);
+  const std::vector<VertexId>& gamma = scratch.gamma;
   if (gamma.size() == 3) {
     merge_triangle(p);
     return;
@@ -187,77 +199,30 @@ void Triangulation::remove_vertex(VertexId p) {
     if (!is_frame(q)) scratch.finite.push_back(q);
   std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
 
-  // Ears need the in-circle test with a frame vertex as the fourth point only
-  // against a finite circle (where it is always outside), so at most one frame
-  // vertex; the DAG keeps the paper's way, which the experiments measure.
+  // Outside the DAG any exact way to D_Gamma serves (it is unique under the
+  // perturbation, and so is UnSwap's order along it); the DAG keeps the
+  // paper's way, which the experiments measure. Ears need the in-circle test
+  // with a frame vertex as the fourth point only against a finite circle
+  // (where it is always outside), so at most one frame vertex.
   constexpr std::size_t kMaxEarDegree = 10;
   const std::size_t frames = gamma.size() - scratch.finite.size();
-  const bool ears = !dag_ && options_.removal == RemovalMethod::automatic && gamma.size() <= kMaxEarDegree &&
-                    frames <= 1;
-  if (ears && star_delaunay_by_ears())
+  const bool in_place = !dag_ && options_.removal == RemovalMethod::automatic;
+  if (in_place && gamma.size() == 4 && frames == 0) {
+    star_delaunay_of_quad();
     ++stats_.ear_removals;
-  else
+  } else if (in_place && gamma.size() <= kMaxEarDegree && frames <= 1 && star_delaunay_by_ears()) {
+    ++stats_.ear_removals;
+  } else {
     star_delaunay_by_insertion();
-  unswap_star(p);
-}
-
-// D_Gamma by cutting ears. An ear (a, b, c) of the remaining polygon, convex
-// and with no other remaining vertex in its circle (exact, perturbed), is a
-// triangle of D_Gamma: the remaining polygon is always a union of triangles of
-// D(P - p), whose restriction to it is the Delaunay triangulation of its
-// vertices (unique under the perturbation), and a Delaunay triangle of those
-// vertices inside the polygon is one of them. Such an ear always exists while
-// four or more vertices remain (a triangulated polygon has two ears), so the
-// search ends with D_Gamma; O(k^3) predicates for degree k, allocation-free
-// once the buffers have grown. Devillers ("On deletion in Delaunay
-// triangulations") orders the ears by a priority to get O(k log k); for the
-// small degrees sent here the plain search is cheaper.
-bool Triangulation::star_delaunay_by_ears() {
-  RemovalScratch& scratch = *removal_scratch_;
-  const std::vector<VertexId>& gamma = scratch.gamma;
-  const int k = static_cast<int>(gamma.size());
-  const FramePredicates predicates(points_);
-  auto& polygon = scratch.polygon;
-  polygon.resize(gamma.size());
-  for (int i = 0; i < k; ++i) polygon[i] = i;
-  scratch.cells.clear();
-  scratch.cell_right_of.assign(gamma.size() * gamma.size(), -1);
-  auto add_cell = [&](int a, int b, int c) {
-    const int cell = static_cast<int>(scratch.cells.size());
-    scratch.cells.push_back({{a, b, c}, {-1, -1, -1}});
-    scratch.cell_right_of[a * k + b] = scratch.cell_right_of[b * k + c] = scratch.cell_right_of[c * k + a] = cell;
-  };
-  std::size_t start = 0;  // Where the last ear was cut: its neighbours are the new candidates.
-  while (polygon.size() > 3) {
-    const std::size_t m = polygon.size();
-    bool cut = false;
-    for (std::size_t step = 0; step < m && !cut; ++step) {
-      const std::size_t j = (start + step) % m;
-      const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
-      if (predicates.orient(gamma[a], gamma[b], gamma[c]) != Sign::positive) continue;
-      bool empty = true;
-      for (int d : polygon) {
-        // A frame vertex lies in no finite circle, and with at most one frame
-        // vertex in Gamma an ear tested against one is finite.
-        if (d == a || d == b || d == c || is_frame(gamma[d])) continue;
-        if (predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive) {
-          empty = false;
-          break;
-        }
-      }
-      if (!empty) continue;
-      add_cell(a, b, c);
-      polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(j));
-      start = j == 0 ? 0 : j - 1;
-      cut = true;
-    }
-    if (!cut) return false;  // Not reached (see above); the paper's way then decides.
   }
-  add_cell(polygon[0], polygon[1], polygon[2]);
-  for (auto& cell : scratch.cells)
-    for (int i = 0; i < 3; ++i)
-      cell.across[i] = scratch.cell_right_of[cell.corner[(i + 2) % 3] * k + cell.corner[(i + 1) % 3]];
-  return true;
+  plan_unswap(p);
+  // The swaps replayed one by one only where something watches each of them
+  // (the DAG, the buckets of a batch) or on request; otherwise their outcome
+  // is written at once, with the same journal, changes and slots.
+  if (in_place && (!buckets_ || buckets_->empty()))
+    rewrite_star(p);
+  else
+    unswap_star(p);
 }
 
 // D_Gamma as the paper computes it: the Delaunay triangulation of Gamma's
@@ -335,95 +300,6 @@ void Triangulation::star_delaunay_by_insertion() {
       const TriangleId u = local.neighbour(slots[c], i);
       if (!u.is_none() && inside[u.value()]) scratch.cells[c].across[i] = cell_of_slot[u.value()];
     }
-}
-
-void Triangulation::unswap_star(VertexId p) {
-  RemovalScratch& scratch = *removal_scratch_;
-  const std::vector<VertexId>& gamma = scratch.gamma;
-  const auto& cells = scratch.cells;
-  auto corner = [&](int cell, int i) { return gamma[cells[cell].corner[i % 3]]; };
-  auto index_across = [&](int cell, int from) {  // The edge of `cell` shared with `from`.
-    const auto& across = cells[cell].across;
-    return across[0] == from ? 0 : (across[1] == from ? 1 : 2);
-  };
-
-  // The triangle of D_Gamma that contains p, or the edge of D_Gamma that p lies on.
-  const FramePredicates predicates(points_);
-  const Point2& point_p = points_[p.value()];
-  int where = -1, edge = -1;
-  for (int c = 0; c < static_cast<int>(cells.size()) && where < 0; ++c) {
-    int zero = -1;
-    bool outside = false;
-    for (int i = 0; i < 3 && !outside; ++i) {
-      const Sign side = predicates.orient(corner(c, i + 1), corner(c, i + 2), point_p);
-      if (side == Sign::negative) outside = true;
-      if (side == Sign::zero) zero = i;
-    }
-    if (!outside) where = c, edge = zero;
-  }
-  assert(where >= 0);
-
-  // UnSwap(x, z): the D_Gamma triangle right of x->z is (z, x, y); undo its
-  // subtree (edges y->z, then x->y), then swap the edge p-y of the star
-  // triangles (p, x, y), (p, y, z) back to x-z. Iterative post-order.
-  using Task = RemovalScratch::Task;
-  auto& tasks = scratch.tasks;
-  tasks.clear();
-  auto push_subtree = [&](int parent, int i) {
-    const int u = cells[parent].across[i];
-    if (u >= 0) tasks.push_back({u, index_across(u, parent), false});
-  };
-  auto run = [&] {
-    while (!tasks.empty()) {
-      Task task = tasks.back();
-      tasks.pop_back();
-      if (!task.expanded) {
-        task.expanded = true;
-        tasks.push_back(task);
-        push_subtree(task.cell, (task.edge + 1) % 3);  // Edge x->y (opposite z): second.
-        push_subtree(task.cell, (task.edge + 2) % 3);  // Edge y->z (opposite x): first.
-        continue;
-      }
-      // Star triangles (p, x, y) and (p, y, z) become (x, y, z) and (p, x, z);
-      // the cell is (y, z, x) counter-clockwise from the shared edge's far corner.
-      const int x = cells[task.cell].corner[(task.edge + 2) % 3];
-      const TriangleId pxy = scratch.fan[x];
-      const int k = index_of_vertex(pxy, p);
-      scratch.fan[x] = flip_edge(pxy, (k + 1) % 3)[1];  // Flip the edge p-y, opposite x.
-      ++stats_.deletion_swaps;
-    }
-  };
-
-  if (edge < 0) {
-    // Named from its smallest corner, as insertion names it: insertion did
-    // SwapTest(ab), (bc), (ca); undo in reverse: ca, bc, ab.
-    int first = 0;
-    for (int i = 1; i < 3; ++i)
-      if (corner(where, i) < corner(where, first)) first = i;
-    const int a = first, b = (first + 1) % 3, c = (first + 2) % 3;
-    push_subtree(where, c);  // Edge ab, opposite c: undone last.
-    push_subtree(where, a);  // Edge bc, opposite a.
-    push_subtree(where, b);  // Edge ca, opposite b: undone first.
-    run();
-    merge_triangle(p);
-  } else {
-    // p on the D_Gamma edge between (c, a, b) and (d, b, a), named as split_edge names it.
-    int t = where, i = edge;
-    if (corner(t, i + 2) < corner(t, i + 1)) {
-      const int other = cells[t].across[i];
-      i = index_across(other, t);
-      t = other;
-    }
-    const int u = cells[t].across[i];
-    const int j = index_across(u, t);
-    // Insertion tested ad, db, bc, ca in that order; undo ca, bc, db, ad.
-    push_subtree(u, (j + 1) % 3);  // Edge a-d of u = (d, b, a), opposite b: last.
-    push_subtree(u, (j + 2) % 3);  // Edge d-b, opposite a.
-    push_subtree(t, (i + 1) % 3);  // Edge b-c of t = (c, a, b), opposite a.
-    push_subtree(t, (i + 2) % 3);  // Edge c-a, opposite b: first.
-    run();
-    merge_edge(p, corner(t, i + 1), corner(t, i + 2));
-  }
 }
 
 }  // namespace tin

@@ -13,9 +13,13 @@ namespace tin {
 
 struct Triangulation::RemovalScratch {
   // Gamma: the removed vertex's neighbours counter-clockwise; gamma[i] starts
-  // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]).
+  // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]), whose neighbour
+  // across the edge of Gamma is outer[i] (none on the frame's own edges), and
+  // fan[i] is that neighbour's neighbour number outer_index[i].
   std::vector<VertexId> gamma;
   std::vector<TriangleId> fan;
+  std::vector<TriangleId> outer;
+  std::vector<int> outer_index;
 
   // D_Gamma, however it was found: triangles of polygon positions (indices
   // into gamma), counter-clockwise, with the triangle across the edge opposite
@@ -38,12 +42,35 @@ struct Triangulation::RemovalScratch {
   std::vector<TriangleId> fill;
   std::vector<int> cell_of_slot, position_of_local;
 
+  // UnSwap's plan (plan_unswap): the cells of D_Gamma in the order their
+  // swaps undo insertion's, each with the positions (x, y, z) of the swap
+  // that turns the star triangles (p, x, y), (p, y, z) into (x, y, z) and
+  // (p, x, z); then the final merge, of three star triangles (p, a, b),
+  // (p, b, c), (p, c, a) into the root cell, or of four around p on the edge
+  // a-b shared by the cells (c, a, b) and (d, b, a).
+  struct Swap {
+    int cell;
+    int x, y, z;
+  };
+  std::vector<Swap> swaps;
+  struct Merge {
+    bool on_edge = false;
+    int cell = -1, other_cell = -1;  // The root (c, a, b) and, on an edge, (d, b, a).
+    int a = -1, b = -1, c = -1, d = -1;
+  } merge;
+
   struct Task {
     int cell;   // The D_Gamma triangle right of the edge.
     int edge;   // Its edge shared with the parent (index of the opposite corner).
     bool expanded;
   };
   std::vector<Task> tasks;
+
+  // The direct rewrite (rewrite_star): the star triangle at each position as
+  // the swaps go, and the slot each cell ends in.
+  std::vector<TriangleId> live_fan;
+  std::vector<TriangleId> slot_of_cell;
+  std::vector<int> rotation;      // The corner of each cell that its triangle starts with.
 };
 
 }  // namespace tin

@@ -271,9 +271,13 @@ class Triangulation {
   void merge_edge(VertexId p, VertexId a, VertexId b);
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
   void remove_vertex(VertexId p);
+  void gather_star(VertexId p);           // Gamma, the star triangles and their outer neighbours.
   bool star_delaunay_by_ears();           // D_Gamma of removal_scratch_->gamma, in place; false: not found.
+  void star_delaunay_of_quad();           // D_Gamma of a star of four finite vertices: one in-circle test.
   void star_delaunay_by_insertion();      // D_Gamma by the paper's scratch triangulation.
-  void unswap_star(VertexId p);           // UnSwap along D_Gamma, then the final merge.
+  void plan_unswap(VertexId p);           // UnSwap's order of swaps along D_Gamma, and the final merge.
+  void unswap_star(VertexId p);           // The plan by flips and a merge (the DAG sees each step).
+  void rewrite_star(VertexId p);          // The plan's outcome written directly, slot for slot.
   void redistribute(std::span<const TriangleId> old, std::span<const TriangleId> created, VertexId inserted);
   void relabel_vertex(VertexId from, VertexId to);
   void apply(const Change& change);

@@ -1,0 +1,260 @@
+// UnSwap (Kao-Mount-Saalfeld, Section 3): from D_Gamma, the Delaunay
+// triangulation of the removed vertex's star polygon, the edge swaps at p in
+// exactly the reverse order in which inserting p into D(P - p) would make
+// them (a post-order walk of D_Gamma's dual tree from the triangle that
+// contains p), then the inverse of augmentation: the last three triangles at
+// p merge into one (four into two when p lies on an edge of D_Gamma, the
+// inverse of an edge split).
+//
+// plan_unswap() finds that order once. unswap_star() then performs it flip by
+// flip, which the history DAG needs (every swap becomes DAG nodes).
+// rewrite_star() writes its outcome directly: each cell of D_Gamma once into
+// the slot the flips would have left it in, each outer neighbour relinked
+// once, the same journal entries (undo replays them as flips) and the same
+// destroyed and created triangles, without the k - 3 intermediate pairs of
+// triangles that the flips make and unmake.
+#include <cassert>
+
+#include "frame_predicates.hpp"
+#include "journal.hpp"
+#include "removal_scratch.hpp"
+#include "tin/triangulation.hpp"
+
+namespace tin {
+
+void Triangulation::plan_unswap(VertexId p) {
+  RemovalScratch& scratch = *removal_scratch_;
+  const std::vector<VertexId>& gamma = scratch.gamma;
+  const auto& cells = scratch.cells;
+  auto corner = [&](int cell, int i) { return gamma[cells[cell].corner[i % 3]]; };
+  auto index_across = [&](int cell, int from) {  // The edge of `cell` shared with `from`.
+    const auto& across = cells[cell].across;
+    return across[0] == from ? 0 : (across[1] == from ? 1 : 2);
+  };
+
+  // The triangle of D_Gamma that contains p, or the edge of D_Gamma that p
+  // lies on: a walk along the dual tree, crossing a diagonal when p lies
+  // strictly beyond it. p lies strictly inside every edge of Gamma (the star
+  // triangles turn left), so only diagonals are tested, and the walk never
+  // crosses back the diagonal it came through: a path in a tree, at most
+  // k - 3 steps.
+  const FramePredicates predicates(points_);
+  const Point2& point_p = points_[p.value()];
+  int where = 0, edge = -1, came_from = -1;
+  for (;;) {
+    int next = -1;
+    edge = -1;
+    for (int i = 0; i < 3 && next < 0; ++i) {
+      const int u = cells[where].across[i];
+      if (u < 0 || u == came_from) continue;
+      const Sign side = predicates.orient(corner(where, i + 1), corner(where, i + 2), point_p);
+      if (side == Sign::negative) next = u;
+      if (side == Sign::zero) edge = i;
+    }
+    if (next < 0) break;
+    came_from = where;
+    where = next;
+  }
+
+  // UnSwap(x, z): the D_Gamma triangle right of x->z is (z, x, y); undo its
+  // subtree (edges y->z, then x->y), then swap the edge p-y of the star
+  // triangles (p, x, y), (p, y, z) back to x-z. Iterative post-order.
+  using Task = RemovalScratch::Task;
+  auto& tasks = scratch.tasks;
+  tasks.clear();
+  scratch.swaps.clear();
+  auto push_subtree = [&](int parent, int i) {
+    const int u = cells[parent].across[i];
+    if (u >= 0) tasks.push_back({u, index_across(u, parent), false});
+  };
+  auto run = [&] {
+    while (!tasks.empty()) {
+      Task task = tasks.back();
+      tasks.pop_back();
+      if (!task.expanded) {
+        task.expanded = true;
+        tasks.push_back(task);
+        push_subtree(task.cell, (task.edge + 1) % 3);  // Edge x->y (opposite z): second.
+        push_subtree(task.cell, (task.edge + 2) % 3);  // Edge y->z (opposite x): first.
+        continue;
+      }
+      // The cell is (y, z, x) counter-clockwise from the shared edge's far corner.
+      const auto& c = cells[task.cell].corner;
+      scratch.swaps.push_back({task.cell, c[(task.edge + 2) % 3], c[task.edge], c[(task.edge + 1) % 3]});
+    }
+  };
+
+  RemovalScratch::Merge& merge = scratch.merge;
+  if (edge < 0) {
+    // Named from its smallest corner, as insertion names it: insertion did
+    // SwapTest(ab), (bc), (ca); undo in reverse: ca, bc, ab.
+    int first = 0;
+    for (int i = 1; i < 3; ++i)
+      if (corner(where, i) < corner(where, first)) first = i;
+    const int a = first, b = (first + 1) % 3, c = (first + 2) % 3;
+    push_subtree(where, c);  // Edge ab, opposite c: undone last.
+    push_subtree(where, a);  // Edge bc, opposite a.
+    push_subtree(where, b);  // Edge ca, opposite b: undone first.
+    run();
+    const auto& corners = cells[where].corner;
+    merge = {false, where, -1, corners[a], corners[b], corners[c], -1};
+  } else {
+    // p on the D_Gamma edge between (c, a, b) and (d, b, a), named as split_edge names it.
+    int t = where, i = edge;
+    if (corner(t, i + 2) < corner(t, i + 1)) {
+      const int other = cells[t].across[i];
+      i = index_across(other, t);
+      t = other;
+    }
+    const int u = cells[t].across[i];
+    const int j = index_across(u, t);
+    // Insertion tested ad, db, bc, ca in that order; undo ca, bc, db, ad.
+    push_subtree(u, (j + 1) % 3);  // Edge a-d of u = (d, b, a), opposite b: last.
+    push_subtree(u, (j + 2) % 3);  // Edge d-b, opposite a.
+    push_subtree(t, (i + 1) % 3);  // Edge b-c of t = (c, a, b), opposite a.
+    push_subtree(t, (i + 2) % 3);  // Edge c-a, opposite b: first.
+    run();
+    merge = {true, t, u, cells[t].corner[(i + 1) % 3], cells[t].corner[(i + 2) % 3], cells[t].corner[i],
+             cells[u].corner[j]};
+  }
+}
+
+void Triangulation::unswap_star(VertexId p) {
+  RemovalScratch& scratch = *removal_scratch_;
+  for (const RemovalScratch::Swap& swap : scratch.swaps) {
+    // Star triangles (p, x, y) and (p, y, z) become (x, y, z) and (p, x, z).
+    const TriangleId pxy = scratch.fan[swap.x];
+    const int k = index_of_vertex(pxy, p);
+    scratch.fan[swap.x] = flip_edge(pxy, (k + 1) % 3)[1];  // Flip the edge p-y, opposite x.
+    ++stats_.deletion_swaps;
+  }
+  const RemovalScratch::Merge& merge = scratch.merge;
+  if (merge.on_edge)
+    merge_edge(p, scratch.gamma[merge.a], scratch.gamma[merge.b]);
+  else
+    merge_triangle(p);
+}
+
+// The flips and the merge of the plan, as unswap_star() would make them, in
+// one pass. The slots follow the free list exactly as make_triangle() and
+// release_triangle() would move it (a flip takes two slots and gives back the
+// two star triangles it replaced; a merge takes one or two and gives back the
+// last three or four), so the triangle arrays, the free list and the
+// vertices' triangles come out identical and later updates cannot tell the
+// two apart; only the k - 3 intermediate triangles are never written.
+void Triangulation::rewrite_star(VertexId p) {
+  RemovalScratch& scratch = *removal_scratch_;
+  const std::vector<VertexId>& gamma = scratch.gamma;
+  const auto& cells = scratch.cells;
+  const int k = static_cast<int>(gamma.size());
+  auto take_slot = [&]() {
+    if (!free_triangles_.empty()) {
+      const TriangleId t = free_triangles_.back();
+      free_triangles_.pop_back();
+      return t;
+    }
+    const TriangleId t(static_cast<std::uint32_t>(triangles_.size()));
+    triangles_.push_back({{VertexId::none(), VertexId::none(), VertexId::none()},
+                          {TriangleId::none(), TriangleId::none(), TriangleId::none()}});
+    return t;
+  };
+  auto own = [&](int position, TriangleId t) {
+    if (!is_frame(gamma[position])) vertex_triangle_[gamma[position].value()] = t;
+  };
+
+  // The triangles that die: every star triangle. Their records are read no
+  // more (gather_star kept what is needed), so they are marked dead first and
+  // the cells then overwrite those that are reused.
+  if (options_.record_changes)
+    for (int i = 0; i < k; ++i)
+      if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) destroyed_in_update_.push_back(scratch.fan[i]);
+  for (int i = 0; i < k; ++i) triangles_[scratch.fan[i].value()].vertices[0] = VertexId::none();
+
+  // Slots and rotations, swap by swap. rotation[c] is the corner of cell c
+  // that the written triangle starts with (the flip's w, or the merge's).
+  auto& live_fan = scratch.live_fan;
+  live_fan.assign(scratch.fan.begin(), scratch.fan.end());
+  auto& slot_of_cell = scratch.slot_of_cell;
+  slot_of_cell.assign(cells.size(), TriangleId::none());
+  auto& rotation = scratch.rotation;
+  rotation.resize(cells.size());
+  auto rotation_of = [&](int cell, int position) {
+    const auto& c = cells[cell].corner;
+    return c[0] == position ? 0 : (c[1] == position ? 1 : 2);
+  };
+  for (const RemovalScratch::Swap& swap : scratch.swaps) {
+    // flip_edge(pxy) makes (x, y, z) then (x, z, p), and releases pxy, pyz.
+    const TriangleId cell_slot = take_slot(), star_slot = take_slot();
+    slot_of_cell[swap.cell] = cell_slot;
+    rotation[swap.cell] = rotation_of(swap.cell, swap.x);
+    free_triangles_.push_back(live_fan[swap.x]);
+    free_triangles_.push_back(live_fan[swap.y]);
+    live_fan[swap.x] = star_slot;
+    journal_->record({Change::Kind::flip, {gamma[swap.y], p, gamma[swap.x], gamma[swap.z]}});
+    own(swap.x, cell_slot);
+    own(swap.y, cell_slot);
+    own(swap.z, cell_slot);
+  }
+  stats_.deletion_swaps += scratch.swaps.size();
+  const RemovalScratch::Merge& merge = scratch.merge;
+  if (!merge.on_edge) {
+    // merge_triangle: (a, b, c) from (p, a, b), (p, b, c), (p, c, a).
+    const TriangleId merged = take_slot();
+    slot_of_cell[merge.cell] = merged;
+    rotation[merge.cell] = rotation_of(merge.cell, merge.a);
+    for (int position : {merge.a, merge.b, merge.c}) free_triangles_.push_back(live_fan[position]);
+    journal_->record({Change::Kind::merge_triangle, {p, gamma[merge.a], gamma[merge.b], gamma[merge.c]}});
+    for (int position : {merge.a, merge.b, merge.c}) own(position, merged);
+    last_triangle_ = merged;
+  } else {
+    // merge_edge: (c, a, b) and (d, b, a) from (p, a, d), (p, d, b), (p, b, c), (p, c, a).
+    const TriangleId upper = take_slot(), lower = take_slot();
+    slot_of_cell[merge.cell] = upper;
+    slot_of_cell[merge.other_cell] = lower;
+    rotation[merge.cell] = rotation_of(merge.cell, merge.c);
+    rotation[merge.other_cell] = rotation_of(merge.other_cell, merge.d);
+    for (int position : {merge.a, merge.d, merge.b, merge.c}) free_triangles_.push_back(live_fan[position]);
+    journal_->record({Change::Kind::merge_edge, {p, gamma[merge.a], gamma[merge.b], VertexId::none()}});
+    for (int position : {merge.c, merge.a, merge.b}) own(position, upper);
+    own(merge.d, lower);
+    last_triangle_ = lower;
+  }
+  vertex_triangle_[p.value()] = TriangleId::none();
+  --live_vertex_count_;
+
+  // Write each cell once, with its neighbours: another cell's slot across a
+  // diagonal, the star's outer neighbour across an edge of Gamma, which is
+  // pointed back at the cell.
+  for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+    const TriangleId slot = slot_of_cell[c];
+    TriangleRecord& record = triangles_[slot.value()];
+    const auto& cell = cells[c];
+    for (int i = 0; i < 3; ++i) {
+      const int from = (rotation[c] + i) % 3;
+      record.vertices[i] = gamma[cell.corner[from]];
+      const int u = cell.across[from];
+      if (u >= 0) {
+        record.neighbours[i] = slot_of_cell[u];
+      } else {
+        const int edge = cell.corner[(from + 1) % 3];  // Gamma's edge from this position to the next.
+        const TriangleId outside = scratch.outer[edge];
+        record.neighbours[i] = outside;
+        if (!outside.is_none()) triangles_[outside.value()].neighbours[scratch.outer_index[edge]] = slot;
+      }
+    }
+  }
+
+  // What make_triangle() counts and records, for the triangles that live on.
+  const std::size_t made = cells.size();
+  stats_.triangles_created += made;
+  changes_in_update_ += made;
+  if (options_.record_changes) {
+    if (triangle_made_in_update_.size() < triangles_.size()) triangle_made_in_update_.resize(triangles_.size(), 0);
+    for (const TriangleId slot : slot_of_cell) {
+      triangle_made_in_update_[slot.value()] = update_number_;
+      created_in_update_.push_back(slot);
+    }
+  }
+}
+
+}  // namespace tin
