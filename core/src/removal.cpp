@@ -20,7 +20,19 @@
 #include "walk_starts.hpp"
 
 namespace tin {
+namespace {
 
+// A hint that `address` will be read (or written) soon; nothing where the
+// compiler has no such builtin.
+void prefetch(const void* address) {
+#if defined(__GNUC__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
+
+}  // namespace
 
 // The triangle whose counter-clockwise boundary runs from a to b, and the
 // index of its third vertex.
@@ -141,6 +153,7 @@ int Triangulation::index_of_vertex(TriangleId t, VertexId v) const {
 
 bool Triangulation::remove(VertexId p) {
   if (!is_live(p)) return false;
+  prefetch(&points_[p.value()]);
   begin_update();
   remove_vertex(p);
   if (walk_starts_ && !walk_starts_->empty()) {
@@ -158,27 +171,69 @@ bool Triangulation::remove(VertexId p) {
   return true;
 }
 
+// The star is a ring of triangles, each known only once its neighbour has
+// been read: a chain of dependent loads, cache misses on a large TIN. It is
+// walked from both ends at once (counter-clockwise and clockwise from p's
+// triangle, meeting opposite), so that two loads are in flight at each step
+// and the chain is half as long. Then the loads that depend on the star only
+// (the outer neighbours, the coordinates of Gamma) are all issued together.
 void Triangulation::gather_star(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
-  std::vector<VertexId>& gamma = scratch.gamma;
+  auto& gamma = scratch.gamma;
+  auto& fan = scratch.fan;
+  auto& outer = scratch.outer;
+  auto& back = scratch.back;  // The clockwise half: (triangle, its gamma vertex, its outer neighbour).
   gamma.clear();
-  scratch.fan.clear();
-  scratch.outer.clear();
+  fan.clear();
+  outer.clear();
+  back.clear();
+  // Star triangle (p, g, g') with p at index k: g = v[k + 1], the next one
+  // counter-clockwise across the edge opposite g, the one before across the
+  // edge opposite g', the outer one opposite p.
+  auto corner_of_p = [&](const TriangleRecord& record) {
+    return record.vertices[0] == p ? 0 : (record.vertices[1] == p ? 1 : 2);
+  };
   const TriangleId start = vertex_triangle_[p.value()];
-  TriangleId t = start;
-  do {
-    const TriangleRecord& record = triangles_[t.value()];
-    const int k = record.vertices[0] == p ? 0 : (record.vertices[1] == p ? 1 : 2);
+  TriangleId forward, backward;
+  {
+    const TriangleRecord& record = triangles_[start.value()];
+    const int k = corner_of_p(record);
     gamma.push_back(record.vertices[(k + 1) % 3]);
-    scratch.fan.push_back(t);
-    scratch.outer.push_back(record.neighbours[k]);
-    t = record.neighbours[(k + 1) % 3];
-  } while (t != start);
+    fan.push_back(start);
+    outer.push_back(record.neighbours[k]);
+    forward = record.neighbours[(k + 1) % 3];
+    backward = record.neighbours[(k + 2) % 3];
+  }
+  for (;;) {
+    const TriangleRecord& ahead = triangles_[forward.value()];
+    const int i = corner_of_p(ahead);
+    gamma.push_back(ahead.vertices[(i + 1) % 3]);
+    fan.push_back(forward);
+    outer.push_back(ahead.neighbours[i]);
+    if (forward == backward) break;  // The one triangle left.
+    const TriangleRecord& behind = triangles_[backward.value()];
+    const int j = corner_of_p(behind);
+    back.push_back({backward, behind.vertices[(j + 1) % 3], behind.neighbours[j]});
+    forward = ahead.neighbours[(i + 1) % 3];
+    if (forward == backward) break;  // The two halves met.
+    backward = behind.neighbours[(j + 2) % 3];
+  }
+  for (std::size_t b = back.size(); b-- > 0;) {
+    fan.push_back(back[b].triangle);
+    gamma.push_back(back[b].vertex);
+    outer.push_back(back[b].outer);
+  }
+  for (std::size_t i = 0; i < gamma.size(); ++i) {
+    if (!is_frame(gamma[i])) {
+      prefetch(&points_[gamma[i].value()]);
+      prefetch(&vertex_triangle_[gamma[i].value()]);
+    }
+  }
   // Which neighbour of each outer triangle is the star's: read now, before any
   // slot is rewritten (an outer triangle may border two star triangles).
   scratch.outer_index.resize(gamma.size());
   for (std::size_t i = 0; i < gamma.size(); ++i)
-    scratch.outer_index[i] = scratch.outer[i].is_none() ? -1 : index_of_neighbour(scratch.outer[i], scratch.fan[i]);
+    scratch.outer_index[i] = outer[i].is_none() ? -1 : index_of_neighbour(outer[i], fan[i]);
 }
 
 void Triangulation::remove_vertex(VertexId p) {

@@ -20,6 +20,12 @@ struct Triangulation::RemovalScratch {
   std::vector<TriangleId> fan;
   std::vector<TriangleId> outer;
   std::vector<int> outer_index;
+  struct BackStep {
+    TriangleId triangle;
+    VertexId vertex;
+    TriangleId outer;
+  };
+  std::vector<BackStep> back;  // gather_star's clockwise half, reversed into the above.
 
   // D_Gamma, however it was found: triangles of polygon positions (indices
   // into gamma), counter-clockwise, with the triangle across the edge opposite
