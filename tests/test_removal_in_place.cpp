@@ -1,11 +1,14 @@
-// Removal by ears in place (RemovalMethod::automatic, outside the history
-// DAG) against the paper's way (RemovalMethod::star_triangulation) on the same
-// inputs and the same sequence of updates: the same triangle arrays, the same
-// primitive changes, the same undo, on grids, cocircular rings, collinear
-// sets, hull vertices and random points.
+// Removal in place (RemovalMethod::automatic, outside the history DAG: D_Gamma
+// by one in-circle test for four neighbours or by ears, UnSwap's outcome
+// written directly) against the paper's way (RemovalMethod::star_triangulation:
+// a scratch triangulation, then flip by flip) on the same inputs and the same
+// sequence of updates: the same triangle arrays slot for slot, the same
+// primitive changes, the same last_update(), the same undo, on grids,
+// cocircular rings, collinear sets, hull vertices and random points.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <random>
 
 #include "triangulation_fixtures.hpp"
@@ -82,6 +85,140 @@ void expect_same_as_paper(const std::vector<Point2>& points, LocateMethod method
   for (const auto& tri : ears.finite_triangles())
     ours.insert(testing::canonical(index_of[tri[0].value()], index_of[tri[1].value()], index_of[tri[2].value()]));
   EXPECT_EQ(ours, testing::triangle_set(dag));
+}
+
+// The finite triangles slot by slot, to check last_update() against.
+std::map<std::uint32_t, testing::Triple> triangles_by_slot(const Triangulation& t) {
+  std::map<std::uint32_t, testing::Triple> by_slot;
+  for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s)
+    if (t.is_finite(TriangleId(s)))
+      by_slot[s] = testing::canonical(t.vertex(TriangleId(s), 0).value(), t.vertex(TriangleId(s), 1).value(),
+                                      t.vertex(TriangleId(s), 2).value());
+  return by_slot;
+}
+
+// last_update() names exactly the finite triangles that died (their slots as
+// they were) and were born (their slots as they are).
+void expect_update_is_the_difference(const std::map<std::uint32_t, testing::Triple>& before,
+                                     const Triangulation& t) {
+  const auto after = triangles_by_slot(t);
+  std::multiset<testing::Triple> died, born, listed_dead, listed_born;
+  std::set<testing::Triple> old_set, new_set;
+  for (const auto& [slot, tri] : before) old_set.insert(tri);
+  for (const auto& [slot, tri] : after) new_set.insert(tri);
+  for (const auto& tri : old_set)
+    if (!new_set.count(tri)) died.insert(tri);
+  for (const auto& tri : new_set)
+    if (!old_set.count(tri)) born.insert(tri);
+  for (TriangleId s : t.last_update().removed) listed_dead.insert(before.at(s.value()));
+  for (TriangleId s : t.last_update().added) listed_born.insert(after.at(s.value()));
+  EXPECT_EQ(listed_dead, died);
+  EXPECT_EQ(listed_born, born);
+}
+
+// Twin triangulations, one removing in place and one the paper's way, under
+// the same random removals (and some insertions back onto the set, which
+// keep its ties), for each way of watching the updates: journal and change
+// recording on, both off (nothing needs the swaps), the journal alone.
+// After each removal: the same slots, journal entries and last_update(), the
+// update is the set difference, and undo then redo give back exactly the TINs
+// before and after.
+void expect_twins_agree(const std::vector<Point2>& points, std::uint64_t seed, bool journal, bool record,
+                        std::uint64_t* in_place_removals) {
+  Options in_place = options_for(LocateMethod::walk, RemovalMethod::automatic);
+  in_place.max_versions = journal ? 1000 : 0;
+  in_place.record_changes = record;
+  Options paper_options = in_place;
+  paper_options.removal = RemovalMethod::star_triangulation;
+  Triangulation ours(in_place), paper(paper_options);
+  ASSERT_EQ(ours.insert_batch(points).vertex_of_input, paper.insert_batch(points).vertex_of_input);
+  std::mt19937_64 random(seed);
+  for (int step = 0; step < 200 && ours.vertex_count() > 0; ++step) {
+    if (random() % 5 == 0) {
+      const Point2 p = points[random() % points.size()];
+      ASSERT_EQ(ours.insert(p).vertex, paper.insert(p).vertex);
+      continue;
+    }
+    const auto live = live_vertices(ours);
+    const VertexId v = live[random() % live.size()];
+    const auto before = triangles_by_slot(ours);
+    ASSERT_TRUE(ours.remove(v));
+    ASSERT_TRUE(paper.remove(v));
+    ASSERT_EQ(ours.finite_triangles(), paper.finite_triangles()) << "step " << step;
+    if (journal) {
+      ASSERT_EQ(ours.changes_of_version(ours.version()), paper.changes_of_version(paper.version()));
+    }
+    if (record) {
+      ASSERT_EQ(ours.last_update().removed, paper.last_update().removed);
+      ASSERT_EQ(ours.last_update().added, paper.last_update().added);
+      expect_update_is_the_difference(before, ours);
+    }
+    if (journal && step % 3 == 0) {
+      const auto after = testing::triangle_set(ours);
+      std::set<testing::Triple> old_set;
+      for (const auto& [slot, tri] : before) old_set.insert(tri);
+      ASSERT_TRUE(ours.undo());
+      ASSERT_TRUE(paper.undo());
+      ASSERT_EQ(testing::triangle_set(ours), old_set);
+      ASSERT_EQ(ours.finite_triangles(), paper.finite_triangles());
+      ASSERT_TRUE(ours.redo());
+      ASSERT_TRUE(paper.redo());
+      ASSERT_EQ(testing::triangle_set(ours), after);
+      ASSERT_EQ(ours.finite_triangles(), paper.finite_triangles());
+    }
+    const ValidationReport report = ours.validate();  // Also every vertex's link to a live triangle at it.
+    ASSERT_TRUE(report.ok) << report.problems.front();
+  }
+  EXPECT_EQ(ours.statistics().deletion_swaps, paper.statistics().deletion_swaps);
+  *in_place_removals += ours.statistics().ear_removals;
+}
+
+TEST(RemovalInPlace, TwinsAgreeAfterEveryRemovalWhateverWatchesThem) {
+  std::vector<Point2> ring = testing::points_on_circle(24);
+  ring.push_back({0, 0});
+  const std::vector<std::vector<Point2>> sets = {
+      testing::uniform_points(200, 11), testing::integer_grid(12, 12),     ring,
+      testing::collinear_plus_one(16),  testing::ulp_perturbed_grid(12, 4), testing::points_on_circle(16),
+      testing::clustered_points(150, 12)};
+  for (const auto& [journal, record] : {std::pair{true, true}, std::pair{false, false}, std::pair{true, false}}) {
+    std::uint64_t in_place_removals = 0;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      SCOPED_TRACE("set " + std::to_string(k) + (journal ? ", journal" : "") + (record ? ", changes" : ""));
+      expect_twins_agree(sets[k], 200 + k, journal, record, &in_place_removals);
+    }
+    EXPECT_GT(in_place_removals, 300u);
+  }
+}
+
+TEST(RemovalInPlace, FourNeighboursOnSmallIntegerSets) {
+  // Few points on a 4 x 4 lattice: convex, reflex and straight-angled stars
+  // of four (and cocircular ones) everywhere; every vertex removed, in random
+  // order, from twins.
+  std::mt19937_64 random(31);
+  std::uint64_t in_place_removals = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Point2> points;
+    const int n = 5 + int(random() % 6);
+    for (int i = 0; i < n; ++i) points.push_back({double(random() % 4), double(random() % 4)});
+    Triangulation ours(options_for(LocateMethod::walk, RemovalMethod::automatic));
+    Triangulation paper(options_for(LocateMethod::walk, RemovalMethod::star_triangulation));
+    ours.insert_batch(points);
+    paper.insert_batch(points);
+    auto live = live_vertices(ours);
+    std::shuffle(live.begin(), live.end(), random);
+    for (VertexId v : live) {
+      ASSERT_TRUE(ours.remove(v));
+      ASSERT_TRUE(paper.remove(v));
+      ASSERT_EQ(ours.finite_triangles(), paper.finite_triangles()) << "trial " << trial;
+      ASSERT_EQ(ours.changes_of_version(ours.version()), paper.changes_of_version(paper.version()));
+      ASSERT_TRUE(ours.validate().ok) << "trial " << trial;
+    }
+    in_place_removals += ours.statistics().ear_removals;
+    ASSERT_TRUE(ours.restore(ours.oldest_version()));
+    ASSERT_TRUE(paper.restore(paper.oldest_version()));
+    ASSERT_EQ(testing::triangle_set(ours), testing::triangle_set(paper));
+  }
+  EXPECT_GT(in_place_removals, 500u);
 }
 
 TEST(RemovalInPlace, SameTrianglesAndChangesAsThePapersWay) {

@@ -193,11 +193,23 @@ void Triangulation::gather_star(VertexId p) {
   auto corner_of_p = [&](const TriangleRecord& record) {
     return record.vertices[0] == p ? 0 : (record.vertices[1] == p ? 1 : 2);
   };
+  // What a star triangle leads to: its outer neighbour and the coordinates
+  // of its Gamma vertex, wanted later, are fetched as soon as they are known.
+  auto visit = [&](const TriangleRecord& record, int k) {
+    const VertexId g = record.vertices[(k + 1) % 3];
+    const TriangleId o = record.neighbours[k];
+    if (!o.is_none()) prefetch(&triangles_[o.value()]);
+    if (!is_frame(g)) {
+      prefetch(&points_[g.value()]);
+      prefetch(&vertex_triangle_[g.value()]);
+    }
+  };
   const TriangleId start = vertex_triangle_[p.value()];
   TriangleId forward, backward;
   {
     const TriangleRecord& record = triangles_[start.value()];
     const int k = corner_of_p(record);
+    visit(record, k);
     gamma.push_back(record.vertices[(k + 1) % 3]);
     fan.push_back(start);
     outer.push_back(record.neighbours[k]);
@@ -207,12 +219,14 @@ void Triangulation::gather_star(VertexId p) {
   for (;;) {
     const TriangleRecord& ahead = triangles_[forward.value()];
     const int i = corner_of_p(ahead);
+    visit(ahead, i);
     gamma.push_back(ahead.vertices[(i + 1) % 3]);
     fan.push_back(forward);
     outer.push_back(ahead.neighbours[i]);
     if (forward == backward) break;  // The one triangle left.
     const TriangleRecord& behind = triangles_[backward.value()];
     const int j = corner_of_p(behind);
+    visit(behind, j);
     back.push_back({backward, behind.vertices[(j + 1) % 3], behind.neighbours[j]});
     forward = ahead.neighbours[(i + 1) % 3];
     if (forward == backward) break;  // The two halves met.
@@ -222,12 +236,6 @@ void Triangulation::gather_star(VertexId p) {
     fan.push_back(back[b].triangle);
     gamma.push_back(back[b].vertex);
     outer.push_back(back[b].outer);
-  }
-  for (std::size_t i = 0; i < gamma.size(); ++i) {
-    if (!is_frame(gamma[i])) {
-      prefetch(&points_[gamma[i].value()]);
-      prefetch(&vertex_triangle_[gamma[i].value()]);
-    }
   }
   // Which neighbour of each outer triangle is the star's: read now, before any
   // slot is rewritten (an outer triangle may border two star triangles).

@@ -191,9 +191,10 @@ void Triangulation::rewrite_star(VertexId p) {
     free_triangles_.push_back(live_fan[swap.y]);
     live_fan[swap.x] = star_slot;
     journal_->record({Change::Kind::flip, {gamma[swap.y], p, gamma[swap.x], gamma[swap.z]}});
-    own(swap.x, cell_slot);
+    // flip_edge() points x, y and z at the cell; x and z lie on the edge
+    // shared with the parent cell, whose own swap or merge comes later and
+    // points them at the parent, so only y's is the last word.
     own(swap.y, cell_slot);
-    own(swap.z, cell_slot);
   }
   stats_.deletion_swaps += scratch.swaps.size();
   const RemovalScratch::Merge& merge = scratch.merge;
