@@ -273,7 +273,7 @@ void Triangulation::remove_vertex(VertexId p) {
   if (in_place && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();
     ++stats_.ear_removals;
-  } else if (in_place && gamma.size() <= kMaxEarDegree && frames <= 1 && star_delaunay_by_ears()) {
+  } else if (in_place && gamma.size() <= kMaxEarDegree && frames <= 1 && star_delaunay_by_ears(p)) {
     ++stats_.ear_removals;
   } else {
     star_delaunay_by_insertion();

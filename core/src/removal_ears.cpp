@@ -3,6 +3,8 @@
 // among Gamma's own vertices with the exact, perturbed predicates, as cells
 // (triangles of positions in gamma) for UnSwap's plan.
 #include <cassert>
+#include <cmath>
+#include <limits>
 
 #include "frame_predicates.hpp"
 #include "removal_scratch.hpp"
@@ -64,11 +66,17 @@ void Triangulation::star_delaunay_of_quad() {
 // vertices inside the polygon is one of them. Such an ear always exists while
 // four or more vertices remain (a triangulated polygon has two ears), so the
 // search ends with D_Gamma; the last four finite vertices take one in-circle
-// test (splits_at_first). O(k^3) predicates for degree k, allocation-free
-// once the buffers have grown. Devillers ("On deletion in Delaunay
-// triangulations") orders the ears by a priority to get O(k log k); for the
-// small degrees sent here the plain search is cheaper.
-bool Triangulation::star_delaunay_by_ears() {
+// test (splits_at_first). Allocation-free once the buffers have grown.
+//
+// The candidates are tried in the order of Devillers' priority ("On deletion
+// in Delaunay triangulations", where the ear of largest power of p with
+// respect to its circle is shown to be Delaunay; lifted to the paraboloid,
+// the ear whose plane passes lowest over p). The priority is only estimated,
+// in floating point, and decides nothing: each candidate still passes the
+// exact tests, so a wrong estimate (a tie on a grid) costs a rejected
+// candidate, never a wrong cell. Usually the first candidate is an ear, which
+// spares most of the rejected ones of a plain search around the polygon.
+bool Triangulation::star_delaunay_by_ears(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
   const std::vector<VertexId>& gamma = scratch.gamma;
   const int k = static_cast<int>(gamma.size());
@@ -83,7 +91,30 @@ bool Triangulation::star_delaunay_by_ears() {
     scratch.cells.push_back({{a, b, c}, {-1, -1, -1}});
     scratch.cell_right_of[a * k + b] = scratch.cell_right_of[b * k + c] = scratch.cell_right_of[c * k + a] = cell;
   };
-  std::size_t start = 0;  // Where the last ear was cut: its neighbours are the new candidates.
+
+  // -power(p, circle(a, b, c)) up to a positive factor: the in-circle
+  // determinant of p over the orientation; +infinity (tried last) for an ear
+  // with a frame vertex or one that does not seem to turn left.
+  constexpr double kLast = std::numeric_limits<double>::infinity();
+  const Point2 centre = points_[p.value()];
+  auto estimate = [&](int a, int b, int c) {
+    if (is_frame(gamma[a]) || is_frame(gamma[b]) || is_frame(gamma[c])) return kLast;
+    const Point2 &pa = points_[gamma[a].value()], &pb = points_[gamma[b].value()], &pc = points_[gamma[c].value()];
+    const double turn = (pb.x - pa.x) * (pc.y - pa.y) - (pb.y - pa.y) * (pc.x - pa.x);
+    const double adx = pa.x - centre.x, ady = pa.y - centre.y, bdx = pb.x - centre.x, bdy = pb.y - centre.y;
+    const double cdx = pc.x - centre.x, cdy = pc.y - centre.y;
+    const double circle = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                          (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                          (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+    const double estimate = circle / turn;
+    return turn > 0 && std::isfinite(estimate) ? estimate : kLast;
+  };
+  auto& priority = scratch.priority;  // By position in gamma, for the ear at it.
+  priority.resize(gamma.size());
+  for (int i = 0; i < k; ++i) priority[i] = estimate((i + k - 1) % k, i, (i + 1) % k);
+  auto& tried = scratch.tried;  // By position: rejected since the last cut.
+  tried.assign(gamma.size(), 0);
+
   while (polygon.size() > 3) {
     const std::size_t m = polygon.size();
     if (m == 4 && !is_frame(gamma[polygon[0]]) && !is_frame(gamma[polygon[1]]) && !is_frame(gamma[polygon[2]]) &&
@@ -100,27 +131,40 @@ bool Triangulation::star_delaunay_by_ears() {
       break;
     }
     bool cut = false;
-    for (std::size_t step = 0; step < m && !cut; ++step) {
-      const std::size_t j = (start + step) % m;
+    while (!cut) {
+      std::size_t j = m;  // The untried candidate of the smallest estimate.
+      for (std::size_t i = 0; i < m; ++i)
+        if (!tried[polygon[i]] && (j == m || priority[polygon[i]] < priority[polygon[j]])) j = i;
+      if (j == m) return false;  // Not reached (see above); the paper's way then decides.
       const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
+      tried[b] = 1;
       if (predicates.orient(gamma[a], gamma[b], gamma[c]) != Sign::positive) continue;
+      // The other vertices, nearest the ear first (from both sides): a
+      // vertex in its circle is most often one next to it.
       bool empty = true;
-      for (int d : polygon) {
-        // A frame vertex lies in no finite circle, and with at most one frame
-        // vertex in Gamma an ear tested against one is finite.
-        if (d == a || d == b || d == c || is_frame(gamma[d])) continue;
-        if (predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive) {
-          empty = false;
-          break;
+      for (std::size_t low = j + 2, high = j + m - 2; low <= high && empty; ++low, --high) {
+        for (const std::size_t at : {low, high}) {
+          const int d = polygon[at % m];
+          // A frame vertex lies in no finite circle, and with at most one frame
+          // vertex in Gamma an ear tested against one is finite.
+          if (!is_frame(gamma[d]) &&
+              predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive) {
+            empty = false;
+            break;
+          }
+          if (low == high) break;
         }
       }
       if (!empty) continue;
       add_cell(a, b, c);
       polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(j));
-      start = j == 0 ? 0 : j - 1;
+      // Only the ears at a and c changed; every other one is worth a new try.
+      const std::size_t n = m - 1, at_a = (j + n - 1) % n, at_c = j % n;
+      priority[a] = estimate(polygon[(at_a + n - 1) % n], a, c);
+      priority[c] = estimate(a, c, polygon[(at_c + 1) % n]);
+      for (int q : polygon) tried[q] = 0;
       cut = true;
     }
-    if (!cut) return false;  // Not reached (see above); the paper's way then decides.
   }
   if (polygon.size() == 3) add_cell(polygon[0], polygon[1], polygon[2]);
   for (auto& cell : scratch.cells)

@@ -37,8 +37,11 @@ struct Triangulation::RemovalScratch {
   std::vector<Cell> cells;
   std::vector<int> cell_right_of;  // gamma.size()^2: the cell whose boundary runs from position a to b.
 
-  // Ears (star_delaunay_by_ears).
+  // Ears (star_delaunay_by_ears): the remaining polygon, each ear's
+  // estimated priority, and the candidates rejected since the last cut.
   std::vector<int> polygon;
+  std::vector<double> priority;
+  std::vector<char> tried;
 
   // The paper's scratch triangulation (star_delaunay_by_insertion).
   std::unique_ptr<Triangulation> star;

@@ -272,7 +272,7 @@ class Triangulation {
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
   void remove_vertex(VertexId p);
   void gather_star(VertexId p);           // Gamma, the star triangles and their outer neighbours.
-  bool star_delaunay_by_ears();           // D_Gamma of removal_scratch_->gamma, in place; false: not found.
+  bool star_delaunay_by_ears(VertexId p); // D_Gamma of removal_scratch_->gamma, in place; false: not found.
   void star_delaunay_of_quad();           // D_Gamma of a star of four finite vertices: one in-circle test.
   void star_delaunay_by_insertion();      // D_Gamma by the paper's scratch triangulation.
   void plan_unswap(VertexId p);           // UnSwap's order of swaps along D_Gamma, and the final merge.
