@@ -8,6 +8,10 @@
 // D(P - p) would swap them, and the inverse of augmentation ends it: the last
 // three triangles at p merge into one (four into two when p lies on an edge of
 // D_Gamma, the inverse of an edge split).
+//
+// Outside the history DAG the same outcome is reached in place: D_Gamma from
+// Gamma's own vertices (removal_ears.cpp) and UnSwap's outcome written at
+// once (removal_unswap.cpp); this file gathers the star and dispatches.
 #include <algorithm>
 #include <cassert>
 

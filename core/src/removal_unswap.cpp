@@ -228,6 +228,7 @@ void Triangulation::rewrite_star(VertexId p) {
   // pointed back at the cell.
   for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
     const TriangleId slot = slot_of_cell[c];
+    assert(!slot.is_none());  // The plan names every cell once: a swap's or the merge's.
     TriangleRecord& record = triangles_[slot.value()];
     const auto& cell = cells[c];
     for (int i = 0; i < 3; ++i) {
