@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <type_traits>
@@ -72,7 +73,7 @@ double best_of(Run&& run) {
 
 void report(const std::string& experiment, const std::string& contender, double ns, const std::string& note = "") {
   rows.push_back({experiment, contender, ns, note});
-  std::printf("%-14s %-34s %10.0f ns/op  %s\n", experiment.c_str(), contender.c_str(), ns, note.c_str());
+  std::printf("%-14s %-38s %10.0f ns/op  %s\n", experiment.c_str(), contender.c_str(), ns, note.c_str());
   std::fflush(stdout);
 }
 
@@ -85,7 +86,18 @@ tin::Options ours(tin::LocateMethod locate, bool journal, bool reorganize = true
   return options;
 }
 
-// 1. Remove 10% of the points, in a random order of vertices.
+// The CPU time this thread has run: unlike the wall clock, it leaves out the
+// time other processes held the core (the machine is shared).
+double thread_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return double(now.tv_sec) + 1e-9 * double(now.tv_nsec);
+}
+
+// 1. Remove 10% of the points, in a random order of vertices. The contenders
+// take turns, one run each per round, so that all of them meet the same load;
+// each reports its best run by the wall clock, and the note gives the best
+// by this thread's CPU time too.
 void deletion(const std::vector<tin::Point2>& points, const std::string& set) {
   const std::size_t n = points.size();
   std::mt19937_64 random(2);
@@ -95,7 +107,14 @@ void deletion(const std::vector<tin::Point2>& points, const std::string& set) {
   victims.erase(std::unique(victims.begin(), victims.end()), victims.end());
   std::shuffle(victims.begin(), victims.end(), random);
   const std::string name = "delete 10% of " + std::to_string(n) + " " + set;
-  const double cgal_ns = best_of([&] {
+  struct Best {
+    double wall_ns = 1e300, cpu_ns = 1e300;
+    void add(Clock::time_point start, double cpu_start, std::size_t ops) {
+      wall_ns = std::min(wall_ns, seconds_since(start) * 1e9 / double(ops));
+      cpu_ns = std::min(cpu_ns, (thread_seconds() - cpu_start) * 1e9 / double(ops));
+    }
+  };
+  auto run_cgal = [&](Best& best) {
     CgalIndexed dt;
     std::vector<std::pair<Kernel::Point_2, std::size_t>> indexed;
     for (std::size_t i = 0; i < n; ++i) indexed.push_back({{points[i].x, points[i].y}, i});
@@ -103,27 +122,37 @@ void deletion(const std::vector<tin::Point2>& points, const std::string& set) {
     std::vector<CgalIndexed::Vertex_handle> handles(n);
     for (auto v : dt.finite_vertex_handles()) handles[v->info()] = v;
     const auto start = Clock::now();
+    const double cpu_start = thread_seconds();
     for (std::size_t v : victims) dt.remove(handles[v]);
-    return seconds_since(start) * 1e9 / double(victims.size());
-  });
-  report(name, "CGAL Delaunay_triangulation_2", cgal_ns);
-  for (const auto& [label, locate, removal] :
-       {std::tuple{"ours (walk, no DAG: ears in place)", tin::LocateMethod::walk, tin::RemovalMethod::automatic},
-        std::tuple{"ours (walk, paper's scratch D_Gamma)", tin::LocateMethod::walk,
-                   tin::RemovalMethod::star_triangulation},
-        std::tuple{"ours (history DAG kept up)", tin::LocateMethod::history_dag, tin::RemovalMethod::automatic}}) {
-    tin::Options options = ours(locate, false, false);
-    options.removal = removal;
-    const double ns = best_of([&] {
-      tin::Triangulation t(options);
-      const tin::BatchResult batch = t.insert_batch(points, {}, tin::InsertionOrder::spatial);
-      const auto start = Clock::now();
-      for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
-      return seconds_since(start) * 1e9 / double(victims.size());
-    });
-    char note[64];
-    std::snprintf(note, sizeof note, "CGAL/ours = %.2f", cgal_ns / ns);
-    report(name, label, ns, note);
+    best.add(start, cpu_start, victims.size());
+  };
+  const std::vector<std::tuple<const char*, tin::LocateMethod, tin::RemovalMethod>> contenders = {
+      {"ours (walk, no DAG: in place)", tin::LocateMethod::walk, tin::RemovalMethod::automatic},
+      {"ours (walk, paper's scratch D_Gamma)", tin::LocateMethod::walk, tin::RemovalMethod::star_triangulation},
+      {"ours (history DAG kept up)", tin::LocateMethod::history_dag, tin::RemovalMethod::automatic}};
+  auto run_ours = [&](std::size_t which, Best& best) {
+    tin::Options options = ours(std::get<1>(contenders[which]), false, false);
+    options.removal = std::get<2>(contenders[which]);
+    tin::Triangulation t(options);
+    const tin::BatchResult batch = t.insert_batch(points, {}, tin::InsertionOrder::spatial);
+    const auto start = Clock::now();
+    const double cpu_start = thread_seconds();
+    for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
+    best.add(start, cpu_start, victims.size());
+  };
+  Best cgal;
+  std::vector<Best> mine(contenders.size());
+  for (int r = 0; r < reps; ++r) {
+    run_cgal(cgal);
+    for (std::size_t c = 0; c < contenders.size(); ++c) run_ours(c, mine[c]);
+  }
+  char note[128];
+  std::snprintf(note, sizeof note, "CPU time %.0f ns/op", cgal.cpu_ns);
+  report(name, "CGAL Delaunay_triangulation_2", cgal.wall_ns, note);
+  for (std::size_t c = 0; c < contenders.size(); ++c) {
+    std::snprintf(note, sizeof note, "CGAL/ours = %.2f; CPU time %.0f ns/op, CGAL/ours = %.2f", cgal.wall_ns / mine[c].wall_ns,
+                  mine[c].cpu_ns, cgal.cpu_ns / mine[c].cpu_ns);
+    report(name, std::get<0>(contenders[c]), mine[c].wall_ns, note);
   }
 }
 

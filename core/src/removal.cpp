@@ -179,8 +179,9 @@ bool Triangulation::remove(VertexId p) {
 // been read: a chain of dependent loads, cache misses on a large TIN. It is
 // walked from both ends at once (counter-clockwise and clockwise from p's
 // triangle, meeting opposite), so that two loads are in flight at each step
-// and the chain is half as long. Then the loads that depend on the star only
-// (the outer neighbours, the coordinates of Gamma) are all issued together.
+// and the chain is half as long. The loads that depend on the star only (the
+// outer neighbours, the coordinates of Gamma, their vertex-to-triangle links)
+// are prefetched as each star triangle is read, and used only later.
 void Triangulation::gather_star(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
   auto& gamma = scratch.gamma;
@@ -241,11 +242,6 @@ void Triangulation::gather_star(VertexId p) {
     gamma.push_back(back[b].vertex);
     outer.push_back(back[b].outer);
   }
-  // Which neighbour of each outer triangle is the star's: read now, before any
-  // slot is rewritten (an outer triangle may border two star triangles).
-  scratch.outer_index.resize(gamma.size());
-  for (std::size_t i = 0; i < gamma.size(); ++i)
-    scratch.outer_index[i] = outer[i].is_none() ? -1 : index_of_neighbour(outer[i], fan[i]);
 }
 
 void Triangulation::remove_vertex(VertexId p) {

@@ -15,7 +15,7 @@ struct Triangulation::RemovalScratch {
   // Gamma: the removed vertex's neighbours counter-clockwise; gamma[i] starts
   // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]), whose neighbour
   // across the edge of Gamma is outer[i] (none on the frame's own edges), and
-  // fan[i] is that neighbour's neighbour number outer_index[i].
+  // fan[i] is that neighbour's neighbour number outer_index[i] (rewrite_star).
   std::vector<VertexId> gamma;
   std::vector<TriangleId> fan;
   std::vector<TriangleId> outer;

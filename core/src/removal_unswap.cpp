@@ -162,6 +162,14 @@ void Triangulation::rewrite_star(VertexId p) {
     if (!is_frame(gamma[position])) vertex_triangle_[gamma[position].value()] = t;
   };
 
+  // Which neighbour of each outer triangle is the star's, read before any
+  // slot is rewritten (an outer triangle may border two star triangles); the
+  // records were prefetched with the star, and D_Gamma was found meanwhile.
+  auto& outer_index = scratch.outer_index;
+  outer_index.resize(gamma.size());
+  for (int i = 0; i < k; ++i)
+    outer_index[i] = scratch.outer[i].is_none() ? -1 : index_of_neighbour(scratch.outer[i], scratch.fan[i]);
+
   // The triangles that die: every star triangle. Their records are read no
   // more (gather_star kept what is needed), so they are marked dead first and
   // the cells then overwrite those that are reused.
@@ -241,7 +249,7 @@ void Triangulation::rewrite_star(VertexId p) {
         const int edge = cell.corner[(from + 1) % 3];  // Gamma's edge from this position to the next.
         const TriangleId outside = scratch.outer[edge];
         record.neighbours[i] = outside;
-        if (!outside.is_none()) triangles_[outside.value()].neighbours[scratch.outer_index[edge]] = slot;
+        if (!outside.is_none()) triangles_[outside.value()].neighbours[outer_index[edge]] = slot;
       }
     }
   }
