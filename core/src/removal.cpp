@@ -179,9 +179,8 @@ bool Triangulation::remove(VertexId p) {
 // been read: a chain of dependent loads, cache misses on a large TIN. It is
 // walked from both ends at once (counter-clockwise and clockwise from p's
 // triangle, meeting opposite), so that two loads are in flight at each step
-// and the chain is half as long. The loads that depend on the star only (the
-// outer neighbours, the coordinates of Gamma, their vertex-to-triangle links)
-// are prefetched as each star triangle is read, and used only later.
+// and the chain is half as long. The outer neighbours, which depend on the
+// star only, are prefetched as each star triangle is read, and used later.
 void Triangulation::gather_star(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
   auto& gamma = scratch.gamma;
@@ -198,16 +197,12 @@ void Triangulation::gather_star(VertexId p) {
   auto corner_of_p = [&](const TriangleRecord& record) {
     return record.vertices[0] == p ? 0 : (record.vertices[1] == p ? 1 : 2);
   };
-  // What a star triangle leads to: its outer neighbour and the coordinates
-  // of its Gamma vertex, wanted later, are fetched as soon as they are known.
+  // A star triangle's outer neighbour, wanted later, is fetched as soon as
+  // it is known. (Fetching Gamma's coordinates and vertex-to-triangle links
+  // too measured no faster: they compete with the chain's own loads.)
   auto visit = [&](const TriangleRecord& record, int k) {
-    const VertexId g = record.vertices[(k + 1) % 3];
     const TriangleId o = record.neighbours[k];
     if (!o.is_none()) prefetch(&triangles_[o.value()]);
-    if (!is_frame(g)) {
-      prefetch(&points_[g.value()]);
-      prefetch(&vertex_triangle_[g.value()]);
-    }
   };
   const TriangleId start = vertex_triangle_[p.value()];
   TriangleId forward, backward;
