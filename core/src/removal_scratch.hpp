@@ -13,9 +13,19 @@ namespace tin {
 
 struct Triangulation::RemovalScratch {
   // Gamma: the removed vertex's neighbours counter-clockwise; gamma[i] starts
-  // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]).
+  // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]), whose neighbour
+  // across the edge of Gamma is outer[i] (none on the frame's own edges), and
+  // fan[i] is that neighbour's neighbour number outer_index[i] (rewrite_star).
   std::vector<VertexId> gamma;
   std::vector<TriangleId> fan;
+  std::vector<TriangleId> outer;
+  std::vector<int> outer_index;
+  struct BackStep {
+    TriangleId triangle;
+    VertexId vertex;
+    TriangleId outer;
+  };
+  std::vector<BackStep> back;  // gather_star's clockwise half, reversed into the above.
 
   // D_Gamma, however it was found: triangles of polygon positions (indices
   // into gamma), counter-clockwise, with the triangle across the edge opposite
@@ -27,8 +37,11 @@ struct Triangulation::RemovalScratch {
   std::vector<Cell> cells;
   std::vector<int> cell_right_of;  // gamma.size()^2: the cell whose boundary runs from position a to b.
 
-  // Ears (star_delaunay_by_ears).
+  // Ears (star_delaunay_by_ears): the remaining polygon, each ear's
+  // estimated priority, and the candidates rejected since the last cut.
   std::vector<int> polygon;
+  std::vector<double> priority;
+  std::vector<char> tried;
 
   // The paper's scratch triangulation (star_delaunay_by_insertion).
   std::unique_ptr<Triangulation> star;
@@ -38,12 +51,35 @@ struct Triangulation::RemovalScratch {
   std::vector<TriangleId> fill;
   std::vector<int> cell_of_slot, position_of_local;
 
+  // UnSwap's plan (plan_unswap): the cells of D_Gamma in the order their
+  // swaps undo insertion's, each with the positions (x, y, z) of the swap
+  // that turns the star triangles (p, x, y), (p, y, z) into (x, y, z) and
+  // (p, x, z); then the final merge, of three star triangles (p, a, b),
+  // (p, b, c), (p, c, a) into the root cell, or of four around p on the edge
+  // a-b shared by the cells (c, a, b) and (d, b, a).
+  struct Swap {
+    int cell;
+    int x, y, z;
+  };
+  std::vector<Swap> swaps;
+  struct Merge {
+    bool on_edge = false;
+    int cell = -1, other_cell = -1;  // The root (c, a, b) and, on an edge, (d, b, a).
+    int a = -1, b = -1, c = -1, d = -1;
+  } merge;
+
   struct Task {
     int cell;   // The D_Gamma triangle right of the edge.
     int edge;   // Its edge shared with the parent (index of the opposite corner).
     bool expanded;
   };
   std::vector<Task> tasks;
+
+  // The direct rewrite (rewrite_star): the star triangle at each position as
+  // the swaps go, and the slot each cell ends in.
+  std::vector<TriangleId> live_fan;
+  std::vector<TriangleId> slot_of_cell;
+  std::vector<int> rotation;      // The corner of each cell that its triangle starts with.
 };
 
 }  // namespace tin
