@@ -254,6 +254,15 @@ void Triangulation::rewrite_star(VertexId p) {
     }
   }
 
+  // What a slot watch (set_slot_watch) is told: every slot this wrote, as
+  // make_triangle(), release_triangle() and relink() tell it.
+  if (watch_slots_) {
+    written_slots_.insert(written_slots_.end(), scratch.fan.begin(), scratch.fan.end());
+    written_slots_.insert(written_slots_.end(), slot_of_cell.begin(), slot_of_cell.end());
+    for (const TriangleId outside : scratch.outer)
+      if (!outside.is_none()) written_slots_.push_back(outside);
+  }
+
   // What make_triangle() counts and records, for the triangles that live on.
   const std::size_t made = cells.size();
   stats_.triangles_created += made;
