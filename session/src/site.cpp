@@ -231,6 +231,9 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
   register_geometry_functions(db_.handle());
   check_layout();
   db_.execute("PRAGMA synchronous = FULL");
+  // The slot pages are read whole at every open: mapped, SQLite hands them
+  // out from the page cache without copying each through a read().
+  db_.execute("PRAGMA mmap_size = 17179869184");
 }
 
 void Site::check_layout() {
