@@ -27,6 +27,7 @@ namespace tin::cli {
 const char* const kBuildUsage =
     "usage: tin build INPUT... -o OUTPUT [options]\n"
     "  INPUT...           point files, merged in the order given; the format by extension or --format\n"
+    "                     ('-' reads standard input: xyz unless --format names another)\n"
     "  -o, --output FILE  the TIN: .off, .ply (binary), .obj, .xml (LandXML) or .gpkg\n"
     "                     (written to a temporary file, then renamed)\n"
     "  --output-format NAME  off, ply, ply-ascii, obj, landxml or gpkg, whatever the extension\n"
@@ -85,6 +86,12 @@ struct MergedInput {
   }
 };
 
+// Gives a column's memory back (clear() keeps it).
+template <class T>
+void release(std::vector<T>& column) {
+  std::vector<T>().swap(column);
+}
+
 enum class DuplicatePolicy { keep_first, keep_last, average, error };
 
 DuplicatePolicy parse_duplicates(const std::string& name) {
@@ -128,31 +135,41 @@ int build_command(const std::vector<std::string>& raw) {
   const DuplicatePolicy duplicate_policy = parse_duplicates(args.value_or("duplicates", "keep-first"));
   // Fail before any work.
   const io::MeshFormat format = output_mesh_format(output, args.value("output-format"), ascii_requested(args));
-  const io::PointReadOptions read_options = point_read_options(args);
+  io::PointReadOptions read_options = point_read_options(args);
+  // Ids and descriptions only for the formats that keep them.
+  if (!io::holds_point_attributes(format)) read_options.attributes = io::PointAttributes::skip;
   for (const std::string& input : args.positional())
-    io::resolve_point_format(input, read_options);  // An unknown extension fails before any work too.
+    if (input != "-") io::resolve_point_format(input, read_options);  // An unknown extension fails before any work too.
 
   const auto read_start = Clock::now();
   MergedInput in;
   for (const std::string& input : args.positional()) {
     in.paths.push_back(input);
     in.first_point.push_back(in.table.size());
-    io::PointTable table = io::read_point_table(input, read_options);
+    io::PointTable table = input == "-" ? io::read_point_stream(std::cin, "standard input", read_options)
+                                        : io::read_point_table(input, read_options);
     if (in.paths.size() == 1)
       in.table = std::move(table);
     else
       io::append_points(in.table, std::move(table));
   }
-  const io::PointTable& points = in.table;
-  std::vector<Point2> xy(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) xy[i] = {points.x[i], points.y[i]};
+  io::PointTable& points = in.table;
+  const std::size_t point_count = points.size();  // The columns are released one by one below.
   const double read_s = seconds_since(read_start);
 
   // Geographic or normalized input: triangulate the frame's working coordinates.
   const auto project_start = Clock::now();
   const std::optional<io::FittedFrame> fitted = fit_frame(geographic, points, in.paths.front());
-  if (fitted)
+  std::vector<Point2> xy(points.size());
+  if (fitted) {
     for (std::size_t i = 0; i < xy.size(); ++i) xy[i] = {fitted->working.x[i], fitted->working.y[i]};
+  } else {
+    for (std::size_t i = 0; i < xy.size(); ++i) xy[i] = {points.x[i], points.y[i]};
+    // The triangulation keeps the coordinates bit for bit, and the output
+    // takes them from there: the columns' memory can go.
+    release(points.x);
+    release(points.y);
+  }
   const double project_s = seconds_since(project_start);
 
   const auto triangulate_start = Clock::now();
@@ -161,6 +178,7 @@ int build_command(const std::vector<std::string>& raw) {
   const BatchResult batch =
       tin.insert_batch(xy, points.z, order, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
   progress.finish();
+  release(xy);
   const double triangulate_s = seconds_since(triangulate_start);
 
   // The first point of each vertex; for keep-last and average, the z that
@@ -170,11 +188,11 @@ int build_command(const std::vector<std::string>& raw) {
   std::vector<std::uint32_t> points_of_vertex;
   if (!batch.duplicates.empty()) {
     first_of_vertex.assign(tin.vertex_slot_count(), 0);
-    for (std::size_t i = points.size(); i-- > 0;) first_of_vertex[batch.vertex_of_input[i].value()] = i;
+    for (std::size_t i = point_count; i-- > 0;) first_of_vertex[batch.vertex_of_input[i].value()] = i;
     if (duplicate_policy == DuplicatePolicy::keep_last || duplicate_policy == DuplicatePolicy::average) {
       z_of_vertex.assign(tin.vertex_slot_count(), 0.0);
       points_of_vertex.assign(tin.vertex_slot_count(), 0);
-      for (std::size_t i = 0; i < points.size(); ++i) {
+      for (std::size_t i = 0; i < point_count; ++i) {
         const std::uint32_t v = batch.vertex_of_input[i].value();
         z_of_vertex[v] = duplicate_policy == DuplicatePolicy::keep_last ? points.z[i] : z_of_vertex[v] + points.z[i];
         ++points_of_vertex[v];
@@ -200,32 +218,42 @@ int build_command(const std::vector<std::string>& raw) {
   if (batch.duplicates.size() > 10 && !quiet)
     std::fprintf(stderr, "tin build: %zu duplicate points in all\n", batch.duplicates.size());
 
+  if (!fitted) release(points.z);  // The vertices have their z, and z_of_vertex the merged ones.
+
   const auto write_start = Clock::now();
   // Vertices in input order (the first of equal points), so that vertex i of
   // the mesh is the i-th distinct point of the file.
-  std::vector<bool> repeated(points.size(), false);
+  std::vector<bool> repeated(point_count, false);
   for (const DuplicatePoint& d : batch.duplicates) repeated[d.input_index] = true;
   std::vector<VertexId> vertex_order;
   std::vector<std::size_t> input_of_vertex;
-  vertex_order.reserve(points.size() - batch.duplicates.size());
+  vertex_order.reserve(point_count - batch.duplicates.size());
   input_of_vertex.reserve(vertex_order.capacity());
-  for (std::size_t i = 0; i < points.size(); ++i)
+  for (std::size_t i = 0; i < point_count; ++i)
     if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]), input_of_vertex.push_back(i);
-  io::Mesh mesh = export_mesh(tin, vertex_order);
-  if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
-  if (!z_of_vertex.empty())
-    for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
-  // The input's point ids, descriptions and CRS, for the formats that hold
-  // them (copying a million strings for a PLY that drops them costs 0.1 s).
-  if (io::holds_point_attributes(format))
-    attach_point_attributes(mesh, input_of_vertex, points.id, points.description, points.crs_wkt);
-  io::write_mesh(output, mesh.view(), format);
+  std::size_t vertex_count = 0, triangle_count = 0;
+  if (fitted || io::holds_point_attributes(format)) {
+    io::Mesh mesh = export_mesh(tin, vertex_order);
+    if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
+    if (!z_of_vertex.empty())
+      for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
+    // The input's point ids, descriptions and CRS, for the formats that hold them.
+    if (io::holds_point_attributes(format))
+      attach_point_attributes(mesh, input_of_vertex, points.id, points.description, points.crs_wkt);
+    io::write_mesh(output, mesh.view(), format);
+    vertex_count = mesh.vertices.size(), triangle_count = mesh.triangles.size();
+  } else {
+    // OFF, PLY and OBJ straight from the triangulation, without a copy.
+    const TriangulationMesh mesh(tin, vertex_order, z_of_vertex);
+    io::write_mesh(output, mesh, format);
+    vertex_count = mesh.vertex_count(), triangle_count = mesh.triangle_count();
+  }
   if (fitted) io::write_frame_file(frame_path_for(output), fitted->frame);
   const double write_s = seconds_since(write_start);
 
   if (!quiet)
     std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
-                 mesh.vertices.size(), mesh.triangles.size());
+                 vertex_count, triangle_count);
   if (args.flag("stats")) {
     const Statistics& s = tin.statistics();
     JsonWriter json(std::cout, JsonWriter::Layout::one_line);
@@ -233,9 +261,9 @@ int build_command(const std::vector<std::string>& raw) {
         .field("input", args.positional().front())
         .field("inputs", std::uint64_t(args.positional().size()))
         .field("output", output.string())
-        .field("points_read", std::uint64_t(points.size()))
-        .field("vertices", std::uint64_t(mesh.vertices.size()))
-        .field("triangles", std::uint64_t(mesh.triangles.size()))
+        .field("points_read", std::uint64_t(point_count))
+        .field("vertices", std::uint64_t(vertex_count))
+        .field("triangles", std::uint64_t(triangle_count))
         .field("hull_vertices", std::uint64_t(tin.convex_hull().size()))
         .field("duplicates", std::uint64_t(batch.duplicates.size()))
         .field("locate", locate_name)

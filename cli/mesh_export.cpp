@@ -1,5 +1,8 @@
 #include "mesh_export.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace tin::cli {
 
 io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_order) {
@@ -19,14 +22,54 @@ io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_
   return mesh;
 }
 
+namespace {
+constexpr std::size_t block_size = 4096;  // elements per block handed to the writer
+}
+
+TriangulationMesh::TriangulationMesh(const Triangulation& tin, std::span<const VertexId> vertex_order,
+                                     std::span<const double> z_of_vertex)
+    : tin_(tin),
+      vertex_order_(vertex_order),
+      z_of_vertex_(z_of_vertex),
+      index_of_vertex_(tin.vertex_slot_count(), 0),
+      triangle_count_(tin.finite_triangle_count()) {
+  for (std::size_t k = 0; k < vertex_order.size(); ++k)
+    index_of_vertex_[vertex_order[k].value()] = static_cast<std::uint32_t>(k);
+}
+
+void TriangulationMesh::each_vertex_block(const std::function<void(VertexBlock)>& take) const {
+  std::array<std::array<double, 3>, block_size> block;
+  for (std::size_t first = 0; first < vertex_order_.size(); first += block_size) {
+    const std::size_t count = std::min(block_size, vertex_order_.size() - first);
+    for (std::size_t k = 0; k < count; ++k) {
+      const VertexId v = vertex_order_[first + k];
+      const Point2 p = tin_.point(v);
+      block[k] = {p.x, p.y, z_of_vertex_.empty() ? tin_.elevation(v) : z_of_vertex_[v.value()]};
+    }
+    take(VertexBlock(block.data(), count));
+  }
+}
+
+void TriangulationMesh::each_triangle_block(const std::function<void(TriangleBlock)>& take) const {
+  std::array<std::array<std::uint32_t, 3>, block_size> block;
+  std::size_t count = 0;
+  for (std::size_t slot = 0; slot < tin_.triangle_slot_count(); ++slot) {
+    const TriangleId t(static_cast<std::uint32_t>(slot));
+    if (!tin_.is_finite(t)) continue;
+    block[count++] = {index_of_vertex_[tin_.vertex(t, 0).value()], index_of_vertex_[tin_.vertex(t, 1).value()],
+                      index_of_vertex_[tin_.vertex(t, 2).value()]};
+    if (count == block_size) take(TriangleBlock(block.data(), count)), count = 0;
+  }
+  if (count > 0) take(TriangleBlock(block.data(), count));
+}
+
 void attach_point_attributes(io::Mesh& mesh, std::span<const std::size_t> input_of_vertex,
-                             std::span<const std::string> ids, std::span<const std::string> descriptions,
-                             std::string crs_wkt) {
-  const auto pick = [&](std::span<const std::string> column, std::vector<std::string>& out) {
+                             const io::TextColumn& ids, const io::TextColumn& descriptions, std::string crs_wkt) {
+  const auto pick = [&](const io::TextColumn& column, std::vector<std::string>& out) {
     out.clear();
     if (column.empty()) return;
     out.reserve(input_of_vertex.size());
-    for (const std::size_t i : input_of_vertex) out.push_back(column[i]);
+    for (const std::size_t i : input_of_vertex) out.emplace_back(column[i]);
   };
   pick(ids, mesh.vertex_ids);
   pick(descriptions, mesh.vertex_descriptions);

@@ -4,19 +4,43 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tin/triangulation.hpp"
 #include "tin_io/mesh.hpp"
+#include "tin_io/mesh_source.hpp"
+#include "tin_io/text_column.hpp"
 
 namespace tin::cli {
 
 io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_order);
 
+// The same mesh handed to a writer block by block from the triangulation
+// (io/mesh_source.hpp), without the copy that export_mesh makes: vertex k is
+// vertex_order[k], with elevation z_of_vertex[its slot] when z_of_vertex is
+// not empty (duplicates merged by keep-last or average); the triangles come
+// in slot order, as from finite_triangles(). Holds 4 bytes per vertex slot.
+class TriangulationMesh final : public io::MeshSource {
+ public:
+  TriangulationMesh(const Triangulation& tin, std::span<const VertexId> vertex_order,
+                    std::span<const double> z_of_vertex);
+  std::size_t vertex_count() const override { return vertex_order_.size(); }
+  std::size_t triangle_count() const override { return triangle_count_; }
+  void each_vertex_block(const std::function<void(VertexBlock)>& take) const override;
+  void each_triangle_block(const std::function<void(TriangleBlock)>& take) const override;
+
+ private:
+  const Triangulation& tin_;
+  std::span<const VertexId> vertex_order_;
+  std::span<const double> z_of_vertex_;
+  std::vector<std::uint32_t> index_of_vertex_;
+  std::size_t triangle_count_;
+};
+
 // The input points' ids and descriptions (each an empty span when the input
 // has none, else one per input point) onto the mesh's vertices, vertex k
 // being input point input_of_vertex[k]; and the input's CRS (may be empty).
 void attach_point_attributes(io::Mesh& mesh, std::span<const std::size_t> input_of_vertex,
-                             std::span<const std::string> ids, std::span<const std::string> descriptions,
-                             std::string crs_wkt);
+                             const io::TextColumn& ids, const io::TextColumn& descriptions, std::string crs_wkt);
 
 }  // namespace tin::cli

@@ -128,7 +128,7 @@ int replay_command(const std::vector<std::string>& raw) {
       const auto [it, fresh] = first_with_id.emplace(base.id[i], i);
       if (!fresh)
         throw io::ParseError(*args.value("base"), base.source_line[i],
-                             "point number '" + base.id[i] + "' repeats line " +
+                             "point number '" + std::string(base.id[i]) + "' repeats line " +
                                  std::to_string(base.source_line[it->second]));
     }
   }
@@ -150,7 +150,7 @@ int replay_command(const std::vector<std::string>& raw) {
     }
     for (std::size_t i = 0; i < base.size(); ++i)
       if (!repeated[i]) {
-        ids.name(ids.entry(base.has_ids() ? base.id[i] : std::to_string(base.source_line[i])),
+        ids.name(ids.entry(base.has_ids() ? std::string(base.id[i]) : std::to_string(base.source_line[i])),
                  batch.vertex_of_input[i]);
         base_vertices.push_back(batch.vertex_of_input[i]);
       }

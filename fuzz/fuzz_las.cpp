@@ -1,4 +1,7 @@
 // LAS reader (las_reader.hpp): every input read whole and with a class filter.
+#include <sstream>
+#include <string>
+
 #include "fuzz_target.hpp"
 #include "tin_io/las_reader.hpp"
 
@@ -8,5 +11,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       [&] { tin::fuzz::check_table(tin::io::parse_las(bytes, "fuzz.las")); });
   tin::fuzz::expect_result_or_parse_error(
       [&] { tin::fuzz::check_table(tin::io::parse_las(bytes, "fuzz.las", tin::io::LasReadOptions{{2, 9}})); });
+  // Forward only, its size known at its end: the same result as from memory.
+  std::istringstream stream{std::string(bytes)};
+  tin::fuzz::require_same_outcome(tin::fuzz::outcome_of([&] { return tin::io::parse_las(bytes, "fuzz.las"); }),
+                                  tin::fuzz::outcome_of([&] { return tin::io::read_las(stream, "fuzz.las"); }));
   return 0;
 }

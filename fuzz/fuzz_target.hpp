@@ -11,7 +11,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "tin_io/errors.hpp"
 #include "tin_io/point_table.hpp"
@@ -50,6 +54,37 @@ void expect_result_or_parse_error(F&& read) {
   } catch (const io::ParseError& e) {
     require(e.what()[0] != '\0', "a ParseError has a message");
   }
+}
+
+// What a read gave: the table, or the ParseError's message.
+struct Outcome {
+  std::optional<io::PointTable> table;
+  std::string message;
+};
+
+template <class F>
+Outcome outcome_of(F&& read) {
+  try {
+    return {read(), ""};
+  } catch (const io::ParseError& e) {
+    return {std::nullopt, e.what()};
+  }
+}
+
+inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+// The memory reader and the piecewise one (a stream) agree: the same table
+// bit for bit, or the same message.
+inline void require_same_outcome(const Outcome& memory, const Outcome& stream) {
+  require(memory.message == stream.message, "a stream read gives the message of a read from memory");
+  if (!memory.table || !stream.table) return;
+  const io::PointTable& a = *memory.table;
+  const io::PointTable& b = *stream.table;
+  require(same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z) && a.source_line == b.source_line &&
+              a.id == b.id && a.description == b.description && a.crs_wkt == b.crs_wkt,
+          "a stream read gives the table of a read from memory");
 }
 
 }  // namespace tin::fuzz

@@ -1,6 +1,8 @@
 // XYZ/CSV reader (delimited_reader.hpp). The first byte chooses the column
 // spec, so that headers, positional and by-reference columns all get fuzzed.
 #include <array>
+#include <sstream>
+#include <string>
 
 #include "fuzz_target.hpp"
 #include "tin_io/delimited_reader.hpp"
@@ -14,5 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const tin::io::ColumnSpec columns = *spec ? tin::io::parse_column_spec(spec) : tin::io::ColumnSpec{};
     tin::fuzz::check_table(tin::io::parse_delimited_points(text, "fuzz.xyz", columns));
   });
+  // Read in blocks from a stream: the same result as from memory.
+  const tin::io::ColumnSpec columns = *spec ? tin::io::parse_column_spec(spec) : tin::io::ColumnSpec{};
+  std::istringstream stream{std::string(text)};
+  tin::fuzz::require_same_outcome(
+      tin::fuzz::outcome_of([&] { return tin::io::parse_delimited_points(text, "fuzz.xyz", columns); }),
+      tin::fuzz::outcome_of([&] { return tin::io::read_delimited_points(stream, "fuzz.xyz", columns); }));
   return 0;
 }

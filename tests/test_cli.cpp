@@ -327,3 +327,59 @@ TEST_F(Cli, BuildReadsLasWithAClassFilterAndGeoJson) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(tin::io::read_mesh(output).vertices[2][2], 3.0);
 }
+
+// '-' reads standard input, in blocks like a file: the same TIN, byte for
+// byte, for each text format and LAS; its errors name "standard input".
+TEST_F(Cli, BuildReadsStandardInputLikeAFile) {
+  std::string xyz, pnezd;
+  std::mt19937_64 random(11);
+  for (int i = 0; i < 60000; ++i) {  // about 2 MiB of text: several blocks
+    const double x = double(random() >> 11) * 0x1p-53, y = double(random() >> 11) * 0x1p-53;
+    const std::string z = std::to_string(i % 97);
+    xyz += tin::io::format_double(x) + " " + tin::io::format_double(y) + " " + z + (i % 2 ? "\r\n" : "\n");
+    pnezd += std::to_string(i + 1) + "," + tin::io::format_double(y) + "," + tin::io::format_double(x) + "," + z +
+             ",GROUND SHOT\n";
+  }
+  const fs::path xyz_file = file("points.xyz", xyz), pnezd_file = file("points.txt", pnezd);
+  for (const char* extension : {".ply", ".off", ".obj"}) {
+    const fs::path from_file = dir_ / (std::string("file") + extension), from_stdin = dir_ / (std::string("stdin") + extension);
+    ASSERT_EQ(run("build " + xyz_file.string() + " -o " + from_file.string() + " --quiet").exit_code, 0);
+    const Outcome r = run("build - -o " + from_stdin.string() + " --quiet < " + xyz_file.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(slurp(from_stdin), slurp(from_file)) << extension;
+  }
+  const fs::path survey_file = dir_ / "survey.xml", survey_stdin = dir_ / "survey_stdin.xml";
+  ASSERT_EQ(run("build " + pnezd_file.string() + " --format pnezd -o " + survey_file.string() + " --quiet").exit_code, 0);
+  ASSERT_EQ(run("build - --format pnezd -o " + survey_stdin.string() + " --quiet < " + pnezd_file.string()).exit_code, 0);
+  std::string a = slurp(survey_file), b = slurp(survey_stdin);
+  // Equal but for the surface's name (the output's stem) and the time of writing.
+  const auto from_faces = [](const std::string& s) { return s.substr(s.find("<Pnts>")); };
+  EXPECT_EQ(from_faces(a), from_faces(b));
+  EXPECT_NE(a.find("<CgPoint name=\"60000\" desc=\"GROUND SHOT\">"), std::string::npos);
+
+  const fs::path bad = file("bad.xyz", xyz + "1 2 x\n");
+  const Outcome r = run("build - -o " + (dir_ / "bad.ply").string() + " < " + bad.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin build: standard input:60001: 'x' is not a number\n");
+  EXPECT_FALSE(fs::exists(dir_ / "bad.ply"));
+}
+
+// OFF, PLY and OBJ are written from the triangulation block by block, LandXML
+// and the other paths from a whole mesh: the same bytes for the same TIN.
+TEST_F(Cli, WritingFromTheTriangulationEqualsWritingAMesh) {
+  std::string xyz;
+  std::mt19937_64 random(5);
+  for (int i = 0; i < 20000; ++i)
+    xyz += tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " +
+           tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " + std::to_string(i) + "\n";
+  xyz += "0.5 0.5 1\n0.5 0.5 2\n";  // a duplicate: keep-last changes a vertex's z
+  const fs::path input = file("points.xyz", xyz);
+  for (const char* extension : {".ply", ".off", ".obj"}) {
+    const fs::path built = dir_ / (std::string("built") + extension), copied = dir_ / (std::string("copied") + extension);
+    ASSERT_EQ(run("build " + input.string() + " -o " + built.string() + " --duplicates keep-last --quiet").exit_code, 0);
+    ASSERT_EQ(run("convert " + built.string() + " -o " + copied.string()).exit_code, 0);
+    EXPECT_EQ(slurp(built), slurp(copied)) << extension;
+    const tin::io::Mesh mesh = tin::io::read_mesh(built);
+    EXPECT_EQ(mesh.vertices[20000][2], 2.0) << extension;
+  }
+}

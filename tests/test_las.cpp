@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -105,15 +106,36 @@ std::vector<LasPoint> sample_points() {
   return {{0, 0, 0, 2}, {100, -200, 12345, 1}, {-2147483647 - 1, 2147483647, -5, 2}, {7, 8, 9, 9}};
 }
 
-std::string las_error(const std::string& bytes, const LasReadOptions& options = {}) {
+template <class F>
+std::string error_of(F&& read) {
   try {
-    parse_las(bytes, "in.las", options);
+    read();
   } catch (const ParseError& e) {
     return e.what();
   } catch (...) {
     return "<other exception>";
   }
   return "<no exception>";
+}
+
+// The message of parse_las, after checking that a file (read piecewise at
+// offsets) and a stream (forward only, its size known at its end) of the
+// same bytes give it too.
+std::string las_error(const std::string& bytes, const LasReadOptions& options = {}) {
+  static std::atomic<int> counter{0};
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("tin_las_error_" + std::to_string(::getpid()) + "_" +
+                                      std::to_string(counter++) + ".las");
+  std::ofstream(path, std::ios::binary) << bytes;
+  std::string from_file = error_of([&] { read_las(path, options); });
+  std::filesystem::remove(path);
+  if (from_file.starts_with(path.string())) from_file.replace(0, path.string().size(), "in.las");
+  std::istringstream in(bytes);
+  const std::string from_stream = error_of([&] { read_las(in, "in.las", options); });
+  const std::string from_memory = error_of([&] { parse_las(bytes, "in.las", options); });
+  EXPECT_EQ(from_file, from_memory);
+  EXPECT_EQ(from_stream, from_memory);
+  return from_memory;
 }
 
 }  // namespace
@@ -256,4 +278,76 @@ TEST(Las, BadHeadersAreRefusedWithTheirByteOffsets) {
   s = extended.bytes();
   EXPECT_EQ(las_error(s.substr(0, s.size() - 3)),
             "in.las: byte 235: extended variable length record 1 of 1 runs past the end of the file (521 bytes)");
+}
+
+// Point records are read about 1 MiB at a time: 100 000 records of 37 bytes
+// (format 0 and 17 extra bytes, so records do not divide the chunk evenly)
+// read from a file and from a stream give every point, and a bad record or a
+// cut in a later chunk is reported at its byte offset.
+TEST(Las, RecordsAcrossChunksFromAFileAndAStream) {
+  LasFile file;
+  file.record_length = 37;
+  for (std::int32_t i = 0; i < 100000; ++i)
+    file.points.push_back({i * 7 - 350000, 1000000 - i * 3, i % 1000, static_cast<std::uint8_t>(i % 3 == 0 ? 2 : 1)});
+  const std::string bytes = file.bytes();
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("tin_las_chunks_" + std::to_string(::getpid()) + ".las");
+  std::ofstream(path, std::ios::binary) << bytes;
+  const PointTable from_file = read_las(path);
+  std::istringstream in(bytes);
+  const PointTable from_stream = read_las(in, "in.las");
+  for (const PointTable* t : {&from_file, &from_stream}) {
+    ASSERT_EQ(t->size(), 100000u);
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      const LasPoint& p = file.points[i];
+      ASSERT_EQ(t->x[i], p.x * 0.01 + 500000.0) << i;
+      ASSERT_EQ(t->y[i], p.y * 0.01 + 4000000.0) << i;
+      ASSERT_EQ(t->z[i], p.z * 0.001) << i;
+      ASSERT_EQ(t->source_line[i], i + 1) << i;
+    }
+  }
+  LasReadOptions ground;
+  ground.classes = {2};
+  std::istringstream in_again(bytes);
+  const PointTable ground_points = read_las(in_again, "in.las", ground);
+  ASSERT_EQ(ground_points.size(), 33334u);
+  EXPECT_EQ(ground_points.source_line.back(), 100000u);  // 99 999 (0-based) is a multiple of 3
+  std::filesystem::remove(path);
+
+  // Cut in the middle of record 70 001 (the third chunk): the file's size
+  // says so before any point is read, the stream's when its end comes.
+  const std::size_t cut = 227 + 70000 * 37 + 20;
+  EXPECT_EQ(las_error(bytes.substr(0, cut)),
+            "in.las: byte 227: truncated point data: 100000 records of 37 bytes do not fit in the " +
+                std::to_string(cut - 227) + " bytes from here to the end");
+  // A record whose coordinate overflows, in a later chunk: its own offset.
+  LasFile overflow = file;
+  overflow.scale[0] = 1e300;
+  overflow.offset[0] = 0.0;
+  for (LasPoint& p : overflow.points) p.x = 1;
+  overflow.points[60000].x = 2147483647;
+  EXPECT_EQ(las_error(overflow.bytes()), "in.las: byte " + std::to_string(227 + 60000 * 37) +
+                                             ": record 60001: X 2147483647 * scale 1e+300 + offset 0 is not finite");
+}
+
+// A LAS 1.4 stream whose extended records are not after its points cannot go
+// back for them; the same bytes from a file or memory are read.
+TEST(Las, StreamsReadForwardOnly) {
+  LasFile extended;
+  extended.minor = 4;
+  extended.points = sample_points();
+  extended.wkt = "GEOGCS[]";
+  extended.wkt_as_extended = true;
+  std::string s = extended.bytes();
+  std::istringstream good(s);
+  EXPECT_EQ(read_las(good, "in.las").crs_wkt, "GEOGCS[]");
+  // Point the extended record's offset at the header's copy of the record.
+  const std::size_t evlr = s.size() - 60 - 9;
+  s = s.substr(0, 375) + s.substr(evlr) + s.substr(375, evlr - 375);
+  LasFile::put(s, 96, 375 + 69, 4);  // the points now follow the record
+  LasFile::put(s, 235, 375, 8);
+  EXPECT_EQ(parse_las(s, "in.las").crs_wkt, "GEOGCS[]");
+  std::istringstream back(s);
+  EXPECT_EQ(error_of([&] { read_las(back, "in.las"); }),
+            "in.las: byte 375: a stream cannot go back to this byte (read up to byte 524); read the LAS file from a file");
 }

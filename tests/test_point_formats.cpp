@@ -7,12 +7,15 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include "tin_io/delimited_reader.hpp"
 #include "tin_io/errors.hpp"
 #include "tin_io/point_input.hpp"
 #include "tin_io/survey_reader.hpp"
+#include "tin_io/text_column.hpp"
 
 #include "io_test_support.hpp"
 
@@ -316,10 +319,131 @@ TEST(PointInput, FilesReadInBlocksGiveTheSameTableAsMemory) {
   expect_same_table(from_file, parse_delimited_points(xyz, "big.xyz"));
   expect_same_table(read_survey_points(dir.write("big.txt", pnezd), SurveyOrder::pnezd),
                     parse_survey_points(pnezd, "big.txt", SurveyOrder::pnezd));
+  // A stream (standard input) is read in the same blocks.
+  std::istringstream xyz_stream(xyz), pnezd_stream(pnezd);
+  expect_same_table(read_delimited_points(xyz_stream, "big.xyz"), from_file);
+  expect_same_table(read_survey_points(pnezd_stream, "big.txt", SurveyOrder::pnezd),
+                    parse_survey_points(pnezd, "big.txt", SurveyOrder::pnezd));
   // Tiny files: shorter than a byte order mark, and one without terminator.
   EXPECT_EQ(read_delimited_points(dir.write("t.xyz", "1 2")).x[0], 1.0);
   EXPECT_EQ(parse_error_of([&] { read_delimited_points(dir.write("e.xyz", "\n")); }),
             (dir / "e.xyz").string() + ": no points in input");
   EXPECT_EQ(parse_error_of([&] { read_delimited_points(dir.write("b.xyz", "\xEF\xBB")); }),
             (dir / "b.xyz").string() + ":1: '\\xef\\xbb' is not a number");
+}
+
+namespace {
+
+// Text whose first block ends between the "\r" and the "\n" of a CRLF line
+// (reads of a regular file and of a string stream fill the whole block).
+std::string crlf_split_at_the_first_block_border() {
+  constexpr std::size_t border = std::size_t{1} << 20;
+  std::string text;
+  for (int i = 0; text.size() < border - 64; ++i) text += std::to_string(i) + " 0.5 7\r\n";
+  while (text.size() < border - 8) text += "#\r\n";
+  text.resize(border - 8);  // ends inside a comment line at worst
+  text += "\r\n9 9 9\r";   // the CR is the block's last byte
+  EXPECT_EQ(text.size(), border);
+  text += "\n10 10 10\r\n";
+  return text;
+}
+
+}  // namespace
+
+TEST(PointInput, CrlfSplitAcrossTheBlockBorder) {
+  TempDir dir;
+  const std::string text = crlf_split_at_the_first_block_border();
+  const PointTable memory = parse_delimited_points(text, "split.xyz");
+  ASSERT_GE(memory.size(), 2u);
+  EXPECT_EQ(memory.z[memory.size() - 2], 9.0);  // not "9\r": the CR is no part of the number
+  EXPECT_EQ(memory.x.back(), 10.0);
+  std::istringstream in(text);
+  expect_same_table(read_delimited_points(dir.write("split.xyz", text)), memory);
+  expect_same_table(read_delimited_points(in, "split.xyz"), memory);
+}
+
+// A bad line in a later block is named by its line number, whichever way the
+// text is read.
+TEST(PointInput, ErrorsPastTheFirstBlockNameTheirLine) {
+  TempDir dir;
+  std::string text;
+  for (int i = 0; i < 200000; ++i) text += std::to_string(i) + " " + std::to_string(i) + " 1\n";
+  text += "5 5\n";  // line 200001, in the third block
+  const fs::path file = dir.write("bad.xyz", text);
+  std::istringstream in(text);
+  const std::string expected = ":200001: expected 3 columns like line 1, found 2";
+  EXPECT_EQ(parse_error_of([&] { parse_delimited_points(text, "bad.xyz"); }), "bad.xyz" + expected);
+  EXPECT_EQ(parse_error_of([&] { read_delimited_points(in, "bad.xyz"); }), "bad.xyz" + expected);
+  EXPECT_EQ(parse_error_of([&] { read_delimited_points(file); }), file.string() + expected);
+}
+
+TEST(PointInput, StreamsThroughTheDispatcher) {
+  std::istringstream xyz("1 2 3\n4 5 6");
+  const PointTable t = read_point_stream(xyz, "standard input");
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.z[1], 6.0);
+  PointReadOptions survey_options;
+  survey_options.format = PointFormat::penzd;
+  std::istringstream penzd("7 10 20 30 spot\n");
+  const PointTable s = read_point_stream(penzd, "standard input", survey_options);
+  EXPECT_EQ(s.id[0], "7");
+  EXPECT_EQ(s.description[0], "spot");
+  EXPECT_EQ(s.x[0], 10.0);
+  std::istringstream bad("1 2 3\n4 5 x\n");
+  EXPECT_EQ(parse_error_of([&] { read_point_stream(bad, "standard input"); }), "standard input:2: 'x' is not a number");
+  PointReadOptions raster;
+  raster.format = PointFormat::gdal;
+  std::istringstream any("");
+  EXPECT_EQ(parse_error_of([&] { read_point_stream(any, "standard input", raster); }),
+            "standard input: gdal input cannot be read from a stream: GDAL opens files by name");
+}
+
+TEST(PointInput, AttributesCanBeSkipped) {
+  const std::string text = "P1,20,10,5,TOP BANK\nP2,21,11,6,TOE\n";
+  const PointTable kept = parse_survey_points(text, "pts.txt", SurveyOrder::pnezd);
+  const PointTable skipped = parse_survey_points(text, "pts.txt", SurveyOrder::pnezd, PointAttributes::skip);
+  EXPECT_EQ(kept.description[0], "TOP BANK");
+  EXPECT_FALSE(skipped.has_ids());
+  EXPECT_FALSE(skipped.has_descriptions());
+  EXPECT_EQ(skipped.x, kept.x);
+  EXPECT_EQ(skipped.y, kept.y);
+  EXPECT_EQ(skipped.source_line, kept.source_line);
+  const PointTable csv_skipped =
+      parse_delimited_points("id,x,y,z,code\nA,1,2,3,tree\n", "in.csv", {}, PointAttributes::skip);
+  EXPECT_FALSE(csv_skipped.has_ids());
+  EXPECT_FALSE(csv_skipped.has_descriptions());
+  EXPECT_EQ(csv_skipped.z[0], 3.0);
+}
+
+TEST(TextColumn, EntriesInOneBuffer) {
+  TextColumn c;
+  c.push_back("P1");
+  c.push_back("");
+  c.push_back("TOP BANK, NORTH");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0], "P1");
+  EXPECT_EQ(c[1], "");
+  EXPECT_EQ(c[2], "TOP BANK, NORTH");
+  EXPECT_EQ(c.text_bytes(), 17u);
+  EXPECT_EQ(c.strings(), (std::vector<std::string>{"P1", "", "TOP BANK, NORTH"}));
+  std::vector<std::string_view> seen(c.begin(), c.end());
+  EXPECT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[2], "TOP BANK, NORTH");
+
+  TextColumn more;
+  more.push_back("Q");
+  c.append(more);
+  EXPECT_EQ(c[3], "Q");
+  c.resize(5);  // grows with empty entries
+  EXPECT_EQ(c[4], "");
+  c.resize(1);  // shrinks, characters too
+  EXPECT_EQ(c.text_bytes(), 2u);
+  TextColumn p1;
+  p1.push_back("P1");
+  EXPECT_EQ(c, p1);
+  p1.push_back("");
+  EXPECT_NE(c, p1);
+  c.resize(0);
+  EXPECT_TRUE(c.empty());
+  EXPECT_EQ(c.text_bytes(), 0u);
 }

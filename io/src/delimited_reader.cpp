@@ -75,7 +75,8 @@ struct Layout {
 
 class Parser {
  public:
-  Parser(const std::string& name, const ColumnSpec& spec) : name_(name), spec_(spec) {}
+  Parser(const std::string& name, const ColumnSpec& spec, PointAttributes attributes)
+      : name_(name), spec_(spec), attributes_(attributes) {}
 
   // Lines: detail::LineReader or detail::FileLines. expected_lines: for
   // reserving, so that large columns are not regrown.
@@ -91,7 +92,9 @@ class Parser {
       if (fields_.count == 0) continue;
       if (!have_layout) {
         have_layout = true;
-        if (choose_layout()) continue;  // a header row
+        const bool header = choose_layout();
+        if (attributes_ == PointAttributes::skip) layout_.column[3] = layout_.column[4] = -1;
+        if (header) continue;
       }
       if (fields_.count != layout_.width) {
         fail("expected " + std::to_string(layout_.width) + " columns like line " +
@@ -217,13 +220,14 @@ class Parser {
     table_.z.push_back(xyz[2]);
     table_.source_line.push_back(line_);
     if (const long c = layout_.column[3]; c >= 0)
-      table_.id.emplace_back(detail::trim_blanks(fields_.kept[static_cast<std::size_t>(c)]));
+      table_.id.push_back(detail::trim_blanks(fields_.kept[static_cast<std::size_t>(c)]));
     if (const long c = layout_.column[4]; c >= 0)
-      table_.description.emplace_back(detail::trim_blanks(fields_.kept[static_cast<std::size_t>(c)]));
+      table_.description.push_back(detail::trim_blanks(fields_.kept[static_cast<std::size_t>(c)]));
   }
 
   const std::string& name_;
   const ColumnSpec& spec_;
+  const PointAttributes attributes_;
   PointTable table_;
   Fields fields_;
   Layout layout_;
@@ -286,26 +290,28 @@ ColumnSpec parse_column_spec(std::string_view text) {
   return spec;
 }
 
-PointTable parse_delimited_points(std::string_view text, const std::string& name, const ColumnSpec& columns) {
+PointTable parse_delimited_points(std::string_view text, const std::string& name, const ColumnSpec& columns,
+                                  PointAttributes attributes) {
   return detail::guard_reader(name, [&] {
     detail::LineReader lines(text);
-    return Parser(name, columns).run(lines, detail::count_lines(text));
+    return Parser(name, columns, attributes).run(lines, detail::count_lines(text));
   });
 }
 
-PointTable read_delimited_points(std::istream& in, const std::string& name, const ColumnSpec& columns) {
+PointTable read_delimited_points(std::istream& in, const std::string& name, const ColumnSpec& columns,
+                                 PointAttributes attributes) {
   return detail::guard_reader(name, [&] {
-    const std::string text = detail::read_whole_stream(in, name);
-    detail::LineReader lines(text);
-    return Parser(name, columns).run(lines, detail::count_lines(text));
+    detail::FileLines lines(in, name);
+    return Parser(name, columns, attributes).run(lines, lines.estimated_lines());
   });
 }
 
-PointTable read_delimited_points(const std::filesystem::path& path, const ColumnSpec& columns) {
+PointTable read_delimited_points(const std::filesystem::path& path, const ColumnSpec& columns,
+                                 PointAttributes attributes) {
   const std::string name = path.string();
   return detail::guard_reader(name, [&] {
     detail::FileLines lines(path);
-    return Parser(name, columns).run(lines, lines.estimated_lines());
+    return Parser(name, columns, attributes).run(lines, lines.estimated_lines());
   });
 }
 

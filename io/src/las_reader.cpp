@@ -1,9 +1,16 @@
 #include "tin_io/las_reader.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <optional>
+#include <system_error>
 
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
@@ -44,15 +51,116 @@ class Bytes {
 // A user id or WKT string: up to its first NUL.
 std::string_view until_nul(std::string_view s) { return s.substr(0, s.find('\0')); }
 
+// Where the bytes come from: the parser asks for ranges and gets fewer bytes
+// only at the end of the input. A view stays valid until the next read.
+class ByteSource {
+ public:
+  virtual ~ByteSource() = default;
+  virtual std::string_view read(std::uint64_t offset, std::size_t length) = 0;
+  // The whole size: known for files and memory, for a stream once read to
+  // its end.
+  virtual std::optional<std::uint64_t> size() const = 0;
+};
+
+class MemorySource final : public ByteSource {
+ public:
+  explicit MemorySource(std::string_view data) : data_(data) {}
+  std::string_view read(std::uint64_t offset, std::size_t length) override {
+    if (offset >= data_.size()) return {};
+    return data_.substr(static_cast<std::size_t>(offset), length);
+  }
+  std::optional<std::uint64_t> size() const override { return data_.size(); }
+
+ private:
+  std::string_view data_;
+};
+
+// A file (pread at any offset) or a stream (forward only: skipped bytes are
+// read and dropped), through one buffer.
+class ReadSource final : public ByteSource {
+ public:
+  ReadSource(const std::filesystem::path& path, const std::string& name) : name_(name) {
+    std::size_t size_hint = 0;
+    fd_ = detail::open_for_reading(path, size_hint);
+    if (size_hint > 0) size_ = size_hint;  // else a pipe, or empty: read to the end
+  }
+  ReadSource(std::istream& in, const std::string& name) : name_(name), stream_(&in) {
+    if (in.bad() || in.rdbuf() == nullptr) throw ParseError(name_, 0, "cannot read: input stream failed");
+    at_end_ = !in.good();
+  }
+  ~ReadSource() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  ReadSource(const ReadSource&) = delete;
+  ReadSource& operator=(const ReadSource&) = delete;
+
+  std::optional<std::uint64_t> size() const override {
+    if (size_) return size_;
+    if (at_end_) return position_;
+    return std::nullopt;
+  }
+
+  std::string_view read(std::uint64_t offset, std::size_t length) override {
+    if (size_) {  // a regular file: any offset
+      if (offset >= *size_) return {};
+      length = static_cast<std::size_t>(std::min<std::uint64_t>(length, *size_ - offset));
+      buffer_.resize(length);
+      std::size_t got = 0;
+      while (got < length) {
+        const ssize_t n = ::pread(fd_, buffer_.data() + got, length - got, static_cast<off_t>(offset + got));
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw ParseError(name_, 0, "cannot read: " + std::generic_category().message(errno));
+        if (n == 0) break;  // shrunk since fstat
+        got += static_cast<std::size_t>(n);
+      }
+      return std::string_view(buffer_.data(), got);
+    }
+    if (offset < position_)
+      throw ParseError(name_, 0, "byte " + std::to_string(offset) + ": a stream cannot go back to this byte (read up to byte " +
+                                     std::to_string(position_) + "); read the LAS file from a file");
+    while (position_ < offset && !at_end_) {  // skip forward
+      buffer_.resize(std::size_t{1} << 16);
+      position_ += sequential(buffer_.data(), static_cast<std::size_t>(
+                                                  std::min<std::uint64_t>(buffer_.size(), offset - position_)));
+    }
+    buffer_.resize(length);
+    std::size_t got = 0;
+    while (got < length && !at_end_) got += sequential(buffer_.data() + got, length - got);
+    position_ += got;
+    return std::string_view(buffer_.data(), got);
+  }
+
+ private:
+  // Some bytes from the pipe or stream; 0 (and at_end_) at its end.
+  std::size_t sequential(char* to, std::size_t room) {
+    const std::size_t n =
+        stream_ ? detail::read_stream_some(*stream_, to, room, name_) : detail::read_some(fd_, to, room, name_);
+    if (n == 0) at_end_ = true;
+    return n;
+  }
+
+  const std::string& name_;
+  int fd_ = -1;
+  std::istream* stream_ = nullptr;
+  std::optional<std::uint64_t> size_;
+  std::uint64_t position_ = 0;  // streams and pipes: bytes consumed
+  bool at_end_ = false;
+  std::string buffer_;
+};
+
+// Point records are parsed this many bytes' worth of whole records at a time.
+constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
+
 class LasParser {
  public:
-  LasParser(std::string_view data, const std::string& name, const LasReadOptions& options)
-      : bytes_(data), name_(name), options_(options) {}
+  LasParser(ByteSource& source, const std::string& name, const LasReadOptions& options)
+      : source_(source), name_(name), options_(options) {}
 
   PointTable run() {
     read_header();
     read_records();
     read_points();
+    read_extended_records();
     if (table_.empty()) {
       if (options_.classes.empty() || point_count_ == 0) throw ParseError(name_, 0, "no points in input");
       std::string classes;
@@ -67,58 +175,78 @@ class LasParser {
   }
 
  private:
-  [[noreturn]] void fail(std::size_t offset, const std::string& reason) const {
+  [[noreturn]] void fail(std::uint64_t offset, const std::string& reason) const {
     throw ParseError(name_, 0, "byte " + std::to_string(offset) + ": " + reason);
   }
 
+  // The input's size for a message; a stream is read to its end for it, so
+  // that its messages are a file's.
+  std::uint64_t file_size() {
+    if (!source_.size()) source_.read(std::numeric_limits<std::uint64_t>::max(), 0);
+    return *source_.size();
+  }
+
   void read_header() {
-    if (bytes_.size() < 4 || bytes_.text(0, 4) != "LASF") fail(0, "not a LAS file (it does not start with 'LASF')");
-    if (bytes_.size() < 227)
-      fail(0, "truncated header: the file has " + std::to_string(bytes_.size()) + " bytes, a LAS header at least 227");
-    const unsigned major = bytes_.u8(24), minor = bytes_.u8(25);
+    // The 1.0 header first, then what the version adds: a stream must not
+    // be read past the header before its size is known.
+    header_ = std::string(source_.read(0, 227));
+    if (header_.size() < 4 || std::string_view(header_).substr(0, 4) != "LASF")
+      fail(0, "not a LAS file (it does not start with 'LASF')");
+    if (header_.size() < 227)
+      fail(0, "truncated header: the file has " + std::to_string(header_.size()) + " bytes, a LAS header at least 227");
+    const unsigned major = static_cast<unsigned char>(header_[24]), minor = static_cast<unsigned char>(header_[25]);
     if (major != 1 || minor > 4)
       fail(24, "LAS version " + std::to_string(major) + "." + std::to_string(minor) +
                    " is not supported (1.0 to 1.4 are)");
     minor_ = minor;
     const std::size_t needed = minor <= 2 ? 227 : minor == 3 ? 235 : 375;
-    header_size_ = bytes_.u16(94);
+    const Bytes bytes(header_);
+    header_size_ = bytes.u16(94);
     if (header_size_ < needed)
       fail(94, "header size " + std::to_string(header_size_) + " is smaller than the " + std::to_string(needed) +
                    " bytes of a LAS 1." + std::to_string(minor) + " header");
-    if (bytes_.size() < header_size_)
-      fail(0, "truncated header: the file has " + std::to_string(bytes_.size()) + " bytes, its header " +
-                  std::to_string(header_size_));
-    point_offset_ = bytes_.u32(96);
+    if (needed > 227) {
+      header_ += source_.read(227, needed - 227);
+      if (header_.size() < needed) truncated_header();  // only a 1.3 or 1.4 header can be cut here
+    }
+    const Bytes full(header_);
+    read_header_fields(full);
+  }
+
+  void read_header_fields(const Bytes& bytes) {
+    point_offset_ = bytes.u32(96);
+    const std::optional<std::uint64_t> size = source_.size();
+    if (size && *size < header_size_) truncated_header();
     if (point_offset_ < header_size_)
       fail(96, "point data offset " + std::to_string(point_offset_) + " lies inside the header (" +
                    std::to_string(header_size_) + " bytes)");
-    if (point_offset_ > bytes_.size())
-      fail(96, "point data offset " + std::to_string(point_offset_) + " lies past the end of the file (" +
-                   std::to_string(bytes_.size()) + " bytes)");
-    vlr_count_ = bytes_.u32(100);
-    const unsigned format = bytes_.u8(104);
+    if (size && point_offset_ > *size) offset_past_end();
+    vlr_count_ = bytes.u32(100);
+    const unsigned format = bytes.u8(104);
     if (format >= 128)
       fail(104, "point data format " + std::to_string(format) +
                     " is LAZ-compressed: decompress it first (laszip -i IN.laz -o OUT.las)");
     if (format >= minimum_record_length.size())
       fail(104, "point data format " + std::to_string(format) + " is not one of 0 to 10");
     format_ = format;
-    record_length_ = bytes_.u16(105);
+    record_length_ = bytes.u16(105);
     if (record_length_ < minimum_record_length[format])
       fail(105, "point record length " + std::to_string(record_length_) + " is shorter than format " +
                     std::to_string(format) + " needs (" + std::to_string(minimum_record_length[format]) + " bytes)");
-    const std::uint64_t legacy_count = bytes_.u32(107);
+    const std::uint64_t legacy_count = bytes.u32(107);
     point_count_ = legacy_count;
-    if (minor == 4) {
-      const std::uint64_t count64 = bytes_.u64(247);
+    if (minor_ == 4) {
+      const std::uint64_t count64 = bytes.u64(247);
       if (legacy_count != 0 && legacy_count != count64)
         fail(247, "the 64-bit point count " + std::to_string(count64) + " disagrees with the legacy count " +
                       std::to_string(legacy_count) + " at byte 107");
       point_count_ = count64;
+      evlr_at_ = bytes.u64(235);
+      evlr_count_ = bytes.u32(243);
     }
     for (std::size_t a = 0; a < 3; ++a) {
-      scale_[a] = bytes_.f64(131 + 8 * a);
-      offset_[a] = bytes_.f64(155 + 8 * a);
+      scale_[a] = bytes.f64(131 + 8 * a);
+      offset_[a] = bytes.f64(155 + 8 * a);
       if (!std::isfinite(scale_[a]) || scale_[a] == 0.0)
         fail(131 + 8 * a, std::string(axis_names[a]) + " scale factor " + format_double(scale_[a]) +
                               " is not a non-zero finite number");
@@ -127,76 +255,121 @@ class LasParser {
     }
   }
 
-  void keep_if_wkt(std::string_view user, std::uint16_t record_id, std::size_t data_offset, std::size_t length) {
-    if (until_nul(user) == "LASF_Projection" && record_id == wkt_record_id)
-      table_.crs_wkt = std::string(until_nul(bytes_.text(data_offset, length)));
+  [[noreturn]] void truncated_header() {
+    fail(0, "truncated header: the file has " + std::to_string(file_size()) + " bytes, its header " +
+                std::to_string(header_size_));
+  }
+  [[noreturn]] void offset_past_end() {
+    fail(96, "point data offset " + std::to_string(point_offset_) + " lies past the end of the file (" +
+                 std::to_string(file_size()) + " bytes)");
   }
 
+  void keep_if_wkt(std::string_view user, std::uint16_t record_id, std::string_view data) {
+    if (until_nul(user) == "LASF_Projection" && record_id == wkt_record_id)
+      table_.crs_wkt = std::string(until_nul(data));
+  }
+
+  // The variable length records between the header and the point data.
   void read_records() {
-    std::size_t at = header_size_;
+    const std::string_view region = source_.read(header_size_, point_offset_ - header_size_);
+    if (region.size() < point_offset_ - header_size_) {
+      if (file_size() < header_size_) truncated_header();
+      offset_past_end();
+    }
+    const Bytes bytes(region);
+    std::size_t at = 0;  // in region; the file's offset is header_size_ + at
+    const std::size_t end = region.size();
     for (std::uint64_t k = 0; k < vlr_count_; ++k) {
       const std::string where = "variable length record " + std::to_string(k + 1) + " of " + std::to_string(vlr_count_);
-      if (at + vlr_header_size > point_offset_)
-        fail(at, where + " (a 54-byte header) runs past the point data offset " + std::to_string(point_offset_));
-      const std::size_t length = bytes_.u16(at + 20);
-      if (at + vlr_header_size + length > point_offset_)
-        fail(at, where + " (54+" + std::to_string(length) + " bytes) runs past the point data offset " +
-                     std::to_string(point_offset_));
-      keep_if_wkt(bytes_.text(at + 2, 16), bytes_.u16(at + 18), at + vlr_header_size, length);
+      if (at + vlr_header_size > end)
+        fail(header_size_ + at,
+             where + " (a 54-byte header) runs past the point data offset " + std::to_string(point_offset_));
+      const std::size_t length = bytes.u16(at + 20);
+      if (at + vlr_header_size + length > end)
+        fail(header_size_ + at, where + " (54+" + std::to_string(length) + " bytes) runs past the point data offset " +
+                                    std::to_string(point_offset_));
+      keep_if_wkt(bytes.text(at + 2, 16), bytes.u16(at + 18), bytes.text(at + vlr_header_size, length));
       at += vlr_header_size + length;
     }
-    if (minor_ < 4) return;
-    std::uint64_t evlr_at = bytes_.u64(235);
-    const std::uint32_t evlr_count = bytes_.u32(243);
-    for (std::uint32_t k = 0; k < evlr_count; ++k) {
+  }
+
+  // LAS 1.4's extended records, which follow the point data.
+  void read_extended_records() {
+    constexpr std::uint64_t most = std::numeric_limits<std::uint64_t>::max();
+    std::uint64_t at = evlr_at_;
+    for (std::uint32_t k = 0; k < evlr_count_; ++k) {
       const std::string where =
-          "extended variable length record " + std::to_string(k + 1) + " of " + std::to_string(evlr_count);
-      if (evlr_at > bytes_.size() || bytes_.size() - evlr_at < evlr_header_size)
-        fail(235, where + " runs past the end of the file (" + std::to_string(bytes_.size()) + " bytes)");
-      const std::uint64_t length = bytes_.u64(evlr_at + 20);
-      if (length > bytes_.size() - evlr_at - evlr_header_size)
-        fail(235, where + " runs past the end of the file (" + std::to_string(bytes_.size()) + " bytes)");
-      keep_if_wkt(bytes_.text(evlr_at + 2, 16), bytes_.u16(evlr_at + 18), evlr_at + evlr_header_size, length);
-      evlr_at += evlr_header_size + length;
+          "extended variable length record " + std::to_string(k + 1) + " of " + std::to_string(evlr_count_);
+      auto past_end = [&] { fail(235, where + " runs past the end of the file (" + std::to_string(file_size()) + " bytes)"); };
+      const std::string head(source_.read(at, evlr_header_size));
+      if (head.size() < evlr_header_size) past_end();
+      const Bytes bytes(head);
+      const std::uint64_t length = bytes.u64(20);
+      const std::optional<std::uint64_t> size = source_.size();
+      if (length > most - at - evlr_header_size || (size && length > *size - at - evlr_header_size)) past_end();
+      const bool wkt = until_nul(bytes.text(2, 16)) == "LASF_Projection" && bytes.u16(18) == wkt_record_id;
+      if (wkt) {
+        if (length > std::numeric_limits<std::size_t>::max() / 2) past_end();
+        const std::string_view data = source_.read(at + evlr_header_size, static_cast<std::size_t>(length));
+        if (data.size() < length) past_end();
+        keep_if_wkt(bytes.text(2, 16), bytes.u16(18), data);
+      } else if (!size && length > 0 && source_.read(at + evlr_header_size + length - 1, 1).empty()) {
+        past_end();  // A stream's size is only known at its end: is the record's last byte there?
+      }
+      at += evlr_header_size + length;
     }
+  }
+
+  [[noreturn]] void truncated_points() {
+    const std::uint64_t available = file_size() - point_offset_;
+    fail(point_offset_, "truncated point data: " + std::to_string(point_count_) + " records of " +
+                            std::to_string(record_length_) + " bytes do not fit in the " +
+                            std::to_string(available) + " bytes from here to the end");
   }
 
   void read_points() {
-    const std::uint64_t available = bytes_.size() - point_offset_;
-    if (point_count_ > available / record_length_)
-      fail(point_offset_, "truncated point data: " + std::to_string(point_count_) + " records of " +
-                              std::to_string(record_length_) + " bytes do not fit in the " +
-                              std::to_string(available) + " bytes from here to the end");
-    const std::size_t count = static_cast<std::size_t>(point_count_);
+    const std::optional<std::uint64_t> size = source_.size();
+    if (size && point_count_ > (*size - point_offset_) / record_length_) truncated_points();
     bool keep_class[256] = {};
     for (std::uint8_t c : options_.classes) keep_class[c] = true;
     const bool filter = !options_.classes.empty();
     const std::size_t class_byte = format_ <= 5 ? 15 : 16;
     const std::uint8_t class_mask = format_ <= 5 ? 0x1F : 0xFF;
-    if (!filter) table_.reserve(count);
-    std::size_t at = point_offset_;
-    for (std::size_t k = 0; k < count; ++k, at += record_length_) {
-      if (filter && !keep_class[bytes_.u8(at + class_byte) & class_mask]) continue;
-      std::array<double, 3> xyz;
-      for (std::size_t a = 0; a < 3; ++a) {
-        const std::int32_t raw = bytes_.i32(at + 4 * a);
-        xyz[a] = raw * scale_[a] + offset_[a];
-        // A huge scale factor or offset can overflow (found by fuzz_las).
-        if (!std::isfinite(xyz[a]))
-          fail(at + 4 * a, "record " + std::to_string(k + 1) + ": " + axis_names[a] + " " + std::to_string(raw) +
-                               " * scale " + format_double(scale_[a]) + " + offset " + format_double(offset_[a]) +
-                               " is not finite");
+    // A stream's count is only a claim until the records are there.
+    if (!filter && size) table_.reserve(static_cast<std::size_t>(point_count_));
+    const std::size_t records_per_chunk = std::max<std::size_t>(1, chunk_bytes / record_length_);
+    for (std::uint64_t first = 0; first < point_count_; first += records_per_chunk) {
+      const std::size_t records = static_cast<std::size_t>(std::min<std::uint64_t>(records_per_chunk, point_count_ - first));
+      const std::uint64_t chunk_offset = point_offset_ + first * record_length_;
+      const std::string_view chunk = source_.read(chunk_offset, records * record_length_);
+      if (chunk.size() < records * record_length_) truncated_points();
+      const Bytes bytes(chunk);
+      std::size_t at = 0;
+      for (std::size_t r = 0; r < records; ++r, at += record_length_) {
+        if (filter && !keep_class[bytes.u8(at + class_byte) & class_mask]) continue;
+        const std::uint64_t k = first + r;
+        std::array<double, 3> xyz;
+        for (std::size_t a = 0; a < 3; ++a) {
+          const std::int32_t raw = bytes.i32(at + 4 * a);
+          xyz[a] = raw * scale_[a] + offset_[a];
+          // A huge scale factor or offset can overflow (found by fuzz_las).
+          if (!std::isfinite(xyz[a]))
+            fail(chunk_offset + at + 4 * a, "record " + std::to_string(k + 1) + ": " + axis_names[a] + " " +
+                                                std::to_string(raw) + " * scale " + format_double(scale_[a]) +
+                                                " + offset " + format_double(offset_[a]) + " is not finite");
+        }
+        table_.x.push_back(xyz[0]);
+        table_.y.push_back(xyz[1]);
+        table_.z.push_back(xyz[2]);
+        table_.source_line.push_back(k + 1);
       }
-      table_.x.push_back(xyz[0]);
-      table_.y.push_back(xyz[1]);
-      table_.z.push_back(xyz[2]);
-      table_.source_line.push_back(k + 1);
     }
   }
 
-  Bytes bytes_;
+  ByteSource& source_;
   const std::string& name_;
   const LasReadOptions& options_;
+  std::string header_;
   PointTable table_;
   unsigned minor_ = 0;
   std::size_t header_size_ = 0;
@@ -205,20 +378,32 @@ class LasParser {
   unsigned format_ = 0;
   std::size_t record_length_ = 0;
   std::uint64_t point_count_ = 0;
+  std::uint64_t evlr_at_ = 0;
+  std::uint32_t evlr_count_ = 0;
   std::array<double, 3> scale_{}, offset_{};
 };
 
 }  // namespace
 
 PointTable parse_las(std::string_view bytes, const std::string& name, const LasReadOptions& options) {
-  return detail::guard_reader(name, [&] { return LasParser(bytes, name, options).run(); });
+  return detail::guard_reader(name, [&] {
+    MemorySource source(bytes);
+    return LasParser(source, name, options).run();
+  });
+}
+
+PointTable read_las(std::istream& in, const std::string& name, const LasReadOptions& options) {
+  return detail::guard_reader(name, [&] {
+    ReadSource source(in, name);
+    return LasParser(source, name, options).run();
+  });
 }
 
 PointTable read_las(const std::filesystem::path& path, const LasReadOptions& options) {
   const std::string name = path.string();
   return detail::guard_reader(name, [&] {
-    const std::string bytes = detail::read_whole_file(path);
-    return LasParser(bytes, name, options).run();
+    ReadSource source(path, name);
+    return LasParser(source, name, options).run();
   });
 }
 

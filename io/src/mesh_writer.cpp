@@ -26,28 +26,40 @@ using detail::BlockWriter;
 }
 
 // A file that tin's own readers would reject must not be written.
-void validate(const std::filesystem::path& path, const MeshView& mesh, MeshFormat format) {
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto& v = mesh.vertices[i];
-    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-      fail(path, "vertex " + std::to_string(i) + " has a non-finite coordinate");
-  }
-  const std::size_t nv = mesh.vertices.size();
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    for (const std::uint32_t i : mesh.triangles[t]) {
-      if (i >= nv)
-        fail(path, "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(i) +
-                       ", but there are only " + std::to_string(nv) + " vertices");
+void validate_elements(const std::filesystem::path& path, const MeshSource& mesh, MeshFormat format) {
+  std::size_t i = 0;
+  mesh.each_vertex_block([&](MeshSource::VertexBlock block) {
+    for (const auto& v : block) {
+      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+        fail(path, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+      ++i;
     }
-  }
+  });
+  const std::size_t nv = mesh.vertex_count();
+  std::size_t t = 0;
+  mesh.each_triangle_block([&](MeshSource::TriangleBlock block) {
+    for (const auto& triangle : block) {
+      for (const std::uint32_t corner : triangle) {
+        if (corner >= nv)
+          fail(path, "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(corner) +
+                         ", but there are only " + std::to_string(nv) + " vertices");
+      }
+      ++t;
+    }
+  });
+  if ((format == MeshFormat::ply || format == MeshFormat::ply_ascii) &&
+      nv > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    fail(path, "too many vertices for PLY 'int' indices");
+}
+
+void validate(const std::filesystem::path& path, const MeshView& mesh, MeshFormat format) {
+  validate_elements(path, MeshViewSource(mesh), format);
+  const std::size_t nv = mesh.vertices.size();
   if (!mesh.vertex_ids.empty() && mesh.vertex_ids.size() != nv)
     fail(path, std::to_string(mesh.vertex_ids.size()) + " vertex ids for " + std::to_string(nv) + " vertices");
   if (!mesh.vertex_descriptions.empty() && mesh.vertex_descriptions.size() != nv)
     fail(path, std::to_string(mesh.vertex_descriptions.size()) + " vertex descriptions for " + std::to_string(nv) +
                    " vertices");
-  if ((format == MeshFormat::ply || format == MeshFormat::ply_ascii) &&
-      nv > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-    fail(path, "too many vertices for PLY 'int' indices");
 }
 
 void append_xyz(std::string& out, const std::array<double, 3>& v) {
@@ -70,40 +82,47 @@ void append_ijk(std::string& out, const std::array<std::uint32_t, 3>& t, std::ui
 
 // The part the three text formats share: one line per vertex, then one per
 // triangle, each with its format's prefix; OBJ counts vertices from 1.
-void write_elements(std::ostream& os, std::string header, const MeshView& mesh, const char* vertex_prefix,
+void write_elements(std::ostream& os, std::string header, const MeshSource& mesh, const char* vertex_prefix,
                     const char* face_prefix, std::uint32_t index_base) {
   BlockWriter w(os);
   std::string& b = w.buffer();
   b += header;
-  for (const auto& v : mesh.vertices) {
-    b += vertex_prefix;
-    append_xyz(b, v);
-    if (!w.maybe_flush()) return;
-  }
-  for (const auto& t : mesh.triangles) {
-    b += face_prefix;
-    append_ijk(b, t, index_base);
-    if (!w.maybe_flush()) return;
-  }
-  w.flush();
+  bool ok = true;
+  mesh.each_vertex_block([&](MeshSource::VertexBlock block) {
+    for (const auto& v : block) {
+      if (!ok) return;
+      b += vertex_prefix;
+      append_xyz(b, v);
+      ok = w.maybe_flush();
+    }
+  });
+  mesh.each_triangle_block([&](MeshSource::TriangleBlock block) {
+    for (const auto& t : block) {
+      if (!ok) return;
+      b += face_prefix;
+      append_ijk(b, t, index_base);
+      ok = w.maybe_flush();
+    }
+  });
+  if (ok) w.flush();
 }
 
-std::string off_header(const MeshView& mesh) {
+std::string off_header(const MeshSource& mesh) {
   std::string h = "OFF\n";
-  append_uint(h, mesh.vertices.size());
+  append_uint(h, mesh.vertex_count());
   h += ' ';
-  append_uint(h, mesh.triangles.size());
+  append_uint(h, mesh.triangle_count());
   h += " 0\n";
   return h;
 }
 
-std::string ply_header(const MeshView& mesh, const char* encoding) {
+std::string ply_header(const MeshSource& mesh, const char* encoding) {
   std::string h = "ply\nformat ";
   h += encoding;
   h += " 1.0\nelement vertex ";
-  append_uint(h, mesh.vertices.size());
+  append_uint(h, mesh.vertex_count());
   h += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
-  append_uint(h, mesh.triangles.size());
+  append_uint(h, mesh.triangle_count());
   h += "\nproperty list uchar int vertex_indices\nend_header\n";
   return h;
 }
@@ -119,20 +138,39 @@ void append_little_endian(std::string& out, T value) {
 
 // Binary PLY: 24 bytes per vertex, 13 per triangle, about a third of the
 // ASCII size and no number formatting at all.
-void write_ply_binary(std::ostream& os, const MeshView& mesh) {
+void write_ply_binary(std::ostream& os, const MeshSource& mesh) {
   BlockWriter w(os);
   std::string& b = w.buffer();
   b += ply_header(mesh, "binary_little_endian");
-  for (const auto& v : mesh.vertices) {
-    for (const double c : v) append_little_endian(b, c);
-    if (!w.maybe_flush()) return;
+  bool ok = true;
+  mesh.each_vertex_block([&](MeshSource::VertexBlock block) {
+    for (const auto& v : block) {
+      if (!ok) return;
+      for (const double c : v) append_little_endian(b, c);
+      ok = w.maybe_flush();
+    }
+  });
+  mesh.each_triangle_block([&](MeshSource::TriangleBlock block) {
+    for (const auto& t : block) {
+      if (!ok) return;
+      b += '\3';
+      for (const std::uint32_t i : t) append_little_endian(b, static_cast<std::int32_t>(i));
+      ok = w.maybe_flush();
+    }
+  });
+  if (ok) w.flush();
+}
+
+// OFF, PLY and OBJ, to an open stream.
+void write_elements_as(std::ostream& os, const MeshSource& mesh, MeshFormat format) {
+  switch (format) {
+    case MeshFormat::off: write_elements(os, off_header(mesh), mesh, "", "3 ", 0); break;
+    case MeshFormat::ply: write_ply_binary(os, mesh); break;
+    case MeshFormat::ply_ascii: write_elements(os, ply_header(mesh, "ascii"), mesh, "", "3 ", 0); break;
+    case MeshFormat::obj: write_elements(os, "", mesh, "v ", "f ", 1); break;
+    case MeshFormat::landxml:
+    case MeshFormat::gpkg: break;  // Not element lists: see write_mesh.
   }
-  for (const auto& t : mesh.triangles) {
-    b += '\3';
-    for (const std::uint32_t i : t) append_little_endian(b, static_cast<std::int32_t>(i));
-    if (!w.maybe_flush()) return;
-  }
-  w.flush();
 }
 
 }  // namespace
@@ -145,15 +183,28 @@ void write_mesh(const std::filesystem::path& path, const MeshView& mesh, MeshFor
     return;
   }
   write_file_atomically(path, [&](std::ostream& os) {
-    switch (format) {
-      case MeshFormat::off: write_elements(os, off_header(mesh), mesh, "", "3 ", 0); break;
-      case MeshFormat::ply: write_ply_binary(os, mesh); break;
-      case MeshFormat::ply_ascii: write_elements(os, ply_header(mesh, "ascii"), mesh, "", "3 ", 0); break;
-      case MeshFormat::obj: write_elements(os, "", mesh, "v ", "f ", 1); break;
-      case MeshFormat::landxml: detail::write_landxml(os, mesh, path.stem().string()); break;
-      case MeshFormat::gpkg: break;  // Handled above: GDAL writes by file name.
-    }
+    if (format == MeshFormat::landxml)
+      detail::write_landxml(os, mesh, path.stem().string());
+    else
+      write_elements_as(os, MeshViewSource(mesh), format);
   });
+}
+
+void write_mesh(const std::filesystem::path& path, const MeshSource& mesh, MeshFormat format) {
+  if (format == MeshFormat::landxml || format == MeshFormat::gpkg) {
+    // Their writers take the whole mesh (LandXML numbers the points first,
+    // GDAL writes by feature).
+    Mesh whole;
+    whole.vertices.reserve(mesh.vertex_count());
+    whole.triangles.reserve(mesh.triangle_count());
+    mesh.each_vertex_block([&](MeshSource::VertexBlock b) { whole.vertices.insert(whole.vertices.end(), b.begin(), b.end()); });
+    mesh.each_triangle_block(
+        [&](MeshSource::TriangleBlock b) { whole.triangles.insert(whole.triangles.end(), b.begin(), b.end()); });
+    write_mesh(path, whole.view(), format);
+    return;
+  }
+  validate_elements(path, mesh, format);
+  write_file_atomically(path, [&](std::ostream& os) { write_elements_as(os, mesh, format); });
 }
 
 void write_mesh(const std::filesystem::path& path, const MeshView& mesh) {

@@ -15,12 +15,13 @@ void refuse_option(const std::string& name, const char* option, const char* appl
                        std::string(point_format_name(format)));
 }
 
-template <class T>
-void append_column(std::vector<T>& to, std::size_t to_size, std::vector<T>&& from, std::size_t from_size) {
+void append_column(TextColumn& to, std::size_t to_size, const TextColumn& from, std::size_t from_size) {
   if (to.empty() && from.empty()) return;
   to.resize(to_size);
-  if (from.empty()) from.resize(from_size);
-  to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+  if (from.empty())
+    to.resize(to_size + from_size);
+  else
+    to.append(from);
 }
 
 }  // namespace
@@ -33,22 +34,30 @@ PointFormat resolve_point_format(const std::filesystem::path& path, const PointR
                        "' (supported: " + std::string(supported_point_extensions()) + "); use --format");
 }
 
-PointTable read_point_table(const std::filesystem::path& path, const PointReadOptions& options) {
-  const std::string name = path.string();
-  const PointFormat format = resolve_point_format(path, options);
+namespace {
+
+void refuse_options_of_other_formats(const std::string& name, PointFormat format, const PointReadOptions& options) {
   const bool text = format == PointFormat::xyz || format == PointFormat::csv;
   if (options.columns && !text) refuse_option(name, "--columns", "xyz and csv", format);
   if (!options.classes.empty() && format != PointFormat::las) refuse_option(name, "--class", "las", format);
   if ((!options.elevation_field.empty() || !options.id_field.empty()) && format != PointFormat::ogr)
     refuse_option(name, options.elevation_field.empty() ? "--id-field" : "--elevation-field", "ogr", format);
+}
+
+}  // namespace
+
+PointTable read_point_table(const std::filesystem::path& path, const PointReadOptions& options) {
+  const std::string name = path.string();
+  const PointFormat format = resolve_point_format(path, options);
+  refuse_options_of_other_formats(name, format, options);
   switch (format) {
     case PointFormat::xyz:
     case PointFormat::csv:
-      return read_delimited_points(path, options.columns.value_or(ColumnSpec{}));
+      return read_delimited_points(path, options.columns.value_or(ColumnSpec{}), options.attributes);
     case PointFormat::pnezd:
-      return read_survey_points(path, SurveyOrder::pnezd);
+      return read_survey_points(path, SurveyOrder::pnezd, options.attributes);
     case PointFormat::penzd:
-      return read_survey_points(path, SurveyOrder::penzd);
+      return read_survey_points(path, SurveyOrder::penzd, options.attributes);
     case PointFormat::las:
       return read_las(path, LasReadOptions{options.classes});
     case PointFormat::gdal:
@@ -59,10 +68,31 @@ PointTable read_point_table(const std::filesystem::path& path, const PointReadOp
   throw ParseError(name, 0, "unknown point format");
 }
 
+PointTable read_point_stream(std::istream& in, const std::string& name, const PointReadOptions& options) {
+  const PointFormat format = options.format.value_or(PointFormat::xyz);
+  refuse_options_of_other_formats(name, format, options);
+  switch (format) {
+    case PointFormat::xyz:
+    case PointFormat::csv:
+      return read_delimited_points(in, name, options.columns.value_or(ColumnSpec{}), options.attributes);
+    case PointFormat::pnezd:
+      return read_survey_points(in, name, SurveyOrder::pnezd, options.attributes);
+    case PointFormat::penzd:
+      return read_survey_points(in, name, SurveyOrder::penzd, options.attributes);
+    case PointFormat::las:
+      return read_las(in, name, LasReadOptions{options.classes});
+    case PointFormat::gdal:
+    case PointFormat::ogr:
+      break;
+  }
+  throw ParseError(name, 0,
+                   std::string(point_format_name(format)) + " input cannot be read from a stream: GDAL opens files by name");
+}
+
 void append_points(PointTable& table, PointTable&& more) {
   const std::size_t before = table.size(), added = more.size();
-  append_column(table.id, before, std::move(more.id), added);
-  append_column(table.description, before, std::move(more.description), added);
+  append_column(table.id, before, more.id, added);
+  append_column(table.description, before, more.description, added);
   table.x.insert(table.x.end(), more.x.begin(), more.x.end());
   table.y.insert(table.y.end(), more.y.begin(), more.y.end());
   table.z.insert(table.z.end(), more.z.begin(), more.z.end());

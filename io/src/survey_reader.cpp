@@ -12,7 +12,8 @@ namespace {
 using detail::NumberStatus;
 
 template <class Lines>
-PointTable parse_impl(Lines& lines, std::size_t expected_lines, const std::string& name, SurveyOrder order) {
+PointTable parse_impl(Lines& lines, std::size_t expected_lines, const std::string& name, SurveyOrder order,
+                      PointAttributes attributes) {
   // Where the file's second and third fields go: slot 0 is the easting.
   const bool northing_first = order == SurveyOrder::pnezd;
   const std::array<std::string_view, 3> value_names =
@@ -23,8 +24,11 @@ PointTable parse_impl(Lines& lines, std::size_t expected_lines, const std::strin
 
   PointTable table;
   table.reserve(expected_lines);
-  table.id.reserve(expected_lines);
-  table.description.reserve(expected_lines);
+  const bool keep = attributes == PointAttributes::read;
+  if (keep) {
+    table.id.reserve(expected_lines);
+    table.description.reserve(expected_lines);
+  }
 
   std::string_view line;
   bool first = true;
@@ -63,8 +67,10 @@ PointTable parse_impl(Lines& lines, std::size_t expected_lines, const std::strin
     table.y.push_back(northing_first ? values[0] : values[1]);
     table.z.push_back(values[2]);
     table.source_line.push_back(line_number);
-    table.id.emplace_back(fields[0]);
-    table.description.emplace_back(cursor.rest());
+    if (keep) {
+      table.id.push_back(fields[0]);
+      table.description.push_back(cursor.rest());
+    }
   }
   if (table.empty()) throw ParseError(name, 0, "no points in input");
   return table;
@@ -72,18 +78,27 @@ PointTable parse_impl(Lines& lines, std::size_t expected_lines, const std::strin
 
 }  // namespace
 
-PointTable parse_survey_points(std::string_view text, const std::string& name, SurveyOrder order) {
+PointTable parse_survey_points(std::string_view text, const std::string& name, SurveyOrder order,
+                               PointAttributes attributes) {
   return detail::guard_reader(name, [&] {
     detail::LineReader lines(text);
-    return parse_impl(lines, detail::count_lines(text), name, order);
+    return parse_impl(lines, detail::count_lines(text), name, order, attributes);
   });
 }
 
-PointTable read_survey_points(const std::filesystem::path& path, SurveyOrder order) {
+PointTable read_survey_points(std::istream& in, const std::string& name, SurveyOrder order,
+                              PointAttributes attributes) {
+  return detail::guard_reader(name, [&] {
+    detail::FileLines lines(in, name);
+    return parse_impl(lines, lines.estimated_lines(), name, order, attributes);
+  });
+}
+
+PointTable read_survey_points(const std::filesystem::path& path, SurveyOrder order, PointAttributes attributes) {
   const std::string name = path.string();
   return detail::guard_reader(name, [&] {
     detail::FileLines lines(path);
-    return parse_impl(lines, lines.estimated_lines(), name, order);
+    return parse_impl(lines, lines.estimated_lines(), name, order, attributes);
   });
 }
 

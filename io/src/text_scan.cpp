@@ -25,6 +25,8 @@ struct FdCloser {
   ~FdCloser() { ::close(fd); }
 };
 
+}  // namespace
+
 // Opens a regular file (or pipe) for reading; throws "cannot open: ...".
 int open_for_reading(const std::filesystem::path& path, std::size_t& size_hint) {
   const std::string name = path.string();
@@ -57,7 +59,23 @@ std::size_t read_some(int fd, char* to, std::size_t room, const std::string& nam
   }
 }
 
-}  // namespace
+std::size_t read_stream_some(std::istream& in, char* to, std::size_t room, const std::string& name) {
+  std::streamsize got = 0;
+  try {
+    got = in.rdbuf()->sgetn(to, static_cast<std::streamsize>(room));
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (...) {
+    throw ParseError(name, 0, "cannot read: input stream failed");
+  }
+  if (got > 0) return static_cast<std::size_t>(got);
+  try {
+    in.setstate(std::ios::eofbit);
+  } catch (const std::ios_base::failure&) {
+    // The caller asked for an exception at eof; the input was read in full.
+  }
+  return 0;
+}
 
 std::string read_whole_file(const std::filesystem::path& path) {
   const std::string name = path.string();
@@ -80,36 +98,6 @@ std::string read_whole_file(const std::filesystem::path& path) {
   return data;
 }
 
-std::string read_whole_stream(std::istream& in, const std::string& name) {
-  // Straight from the streambuf: the stream's exception mask (a caller may
-  // have enabled failbit exceptions, which the normal end of input triggers)
-  // must not turn into a foreign exception leaving the reader.
-  if (in.bad() || in.rdbuf() == nullptr) throw ParseError(name, 0, "cannot read: input stream failed");
-  std::string data;
-  if (!in.good()) return data;  // already at its end
-  std::streambuf& sb = *in.rdbuf();
-  constexpr std::size_t chunk = 65536;
-  try {
-    for (;;) {
-      const std::size_t used = data.size();
-      data.resize(used + chunk);
-      const auto got = static_cast<std::size_t>(sb.sgetn(data.data() + used, static_cast<std::streamsize>(chunk)));
-      data.resize(used + got);
-      if (got < chunk) break;  // sgetn only returns short at end of input
-    }
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (...) {
-    throw ParseError(name, 0, "cannot read: input stream failed");
-  }
-  try {
-    in.setstate(std::ios::eofbit);
-  } catch (const std::ios_base::failure&) {
-    // The caller asked for an exception at eof; the input was read in full.
-  }
-  return data;
-}
-
 std::size_t count_lines(std::string_view text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
 }
@@ -119,7 +107,15 @@ FileLines::FileLines(const std::filesystem::path& path) : name_(path.string()) {
   buffer_.resize(block_size);
 }
 
-FileLines::~FileLines() { ::close(fd_); }
+FileLines::FileLines(std::istream& in, const std::string& name) : name_(name), stream_(&in) {
+  if (in.bad() || in.rdbuf() == nullptr) throw ParseError(name_, 0, "cannot read: input stream failed");
+  eof_ = !in.good();  // already at its end
+  buffer_.resize(block_size);
+}
+
+FileLines::~FileLines() {
+  if (fd_ >= 0) ::close(fd_);
+}
 
 std::size_t FileLines::estimated_lines() {
   if (end_ == 0 && !eof_) refill();
@@ -131,6 +127,10 @@ std::size_t FileLines::estimated_lines() {
                                   static_cast<double>(newlines) * 1.05) + 16;
 }
 
+std::size_t FileLines::read_block(char* to, std::size_t room) {
+  return stream_ ? read_stream_some(*stream_, to, room, name_) : read_some(fd_, to, room, name_);
+}
+
 void FileLines::refill() {
   // Keep the unfinished line, at the front; grow when it fills the buffer.
   if (begin_ > 0) {
@@ -139,7 +139,7 @@ void FileLines::refill() {
     begin_ = 0;
   }
   if (end_ == buffer_.size()) buffer_.resize(buffer_.size() * 2);
-  const std::size_t n = read_some(fd_, buffer_.data() + end_, buffer_.size() - end_, name_);
+  const std::size_t n = eof_ ? 0 : read_block(buffer_.data() + end_, buffer_.size() - end_);
   if (n == 0) eof_ = true;
   end_ += n;
   if (at_start_ && (end_ >= 3 || eof_)) {

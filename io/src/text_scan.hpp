@@ -1,6 +1,6 @@
 // Internal: the pieces shared by the text readers (points, OFF, OBJ, PLY).
-// Inputs are read whole into memory and scanned in place with string_views,
-// and numbers are parsed with std::from_chars: exact (correctly rounded),
+// Point files and streams are read in blocks (FileLines); mesh files whole
+// into memory. Both are scanned in place with string_views, and numbers are parsed with std::from_chars: exact (correctly rounded),
 // locale-independent and much faster than iostreams or strtod.
 #pragma once
 
@@ -18,8 +18,19 @@ namespace tin::io::detail {
 // The whole content of a file. Throws ParseError(path, 0, "cannot open: ...")
 // or ParseError(path, 0, "cannot read: ...").
 std::string read_whole_file(const std::filesystem::path& path);
-// The rest of a stream. Throws ParseError(name, 0, "cannot read: ...").
-std::string read_whole_stream(std::istream& in, const std::string& name);
+
+// Opens a file (or pipe) for reading; size_hint is its size when it is a
+// regular file, else 0. Throws ParseError(path, 0, "cannot open: ...") (also
+// for a directory).
+int open_for_reading(const std::filesystem::path& path, std::size_t& size_hint);
+// read(2) that retries on EINTR; 0 at the end. Throws ParseError(name, 0,
+// "cannot read: ...").
+std::size_t read_some(int fd, char* to, std::size_t room, const std::string& name);
+// Up to `room` bytes from the stream's buffer (not through the stream, whose
+// exception mask plays no part); 0 at the end, which sets eofbit. Throws
+// ParseError(name, 0, "cannot read: input stream failed") when the buffer
+// throws.
+std::size_t read_stream_some(std::istream& in, char* to, std::size_t room, const std::string& name);
 
 // Lines of a buffer without their terminator. "\n" and "\r\n" both end a line;
 // a last line without terminator counts. A UTF-8 byte order mark at the very
@@ -40,30 +51,39 @@ class LineReader {
 // An upper bound of the lines of a text: its line feeds plus one.
 std::size_t count_lines(std::string_view text);
 
-// The lines of a file, read in blocks of 1 MiB, so that a reader holds one
-// block rather than the whole file: the same lines as LineReader gives for
-// the file's content. A line stays valid until the next call to next().
-// Throws ParseError(path, 0, "cannot open: ...") / "cannot read: ...".
+// The lines of a file or of a stream, read in blocks of 1 MiB, so that a
+// reader holds one block (and the line that crosses its end) rather than the
+// whole input: the same lines as LineReader gives for the whole content. A
+// line stays valid until the next call to next().
+// Throws ParseError(path, 0, "cannot open: ...") / "cannot read: ..."; for a
+// stream, "cannot read: input stream failed" when it is bad or its buffer
+// throws. A stream is read from its streambuf (its exception mask, which a
+// caller may have set to throw at the end of input, plays no part) and is
+// left with eofbit set.
 class FileLines {
  public:
   explicit FileLines(const std::filesystem::path& path);
+  FileLines(std::istream& in, const std::string& name);
   ~FileLines();
   FileLines(const FileLines&) = delete;
   FileLines& operator=(const FileLines&) = delete;
 
   bool next(std::string_view& line);
   std::size_t line_number() const { return line_number_; }
-  // About how many lines the file has, from its size and its first block:
+  // About how many lines the input has, from its size and its first block:
   // for reserving. Call before the first next().
   std::size_t estimated_lines();
 
- private:
   static constexpr std::size_t block_size = std::size_t{1} << 20;
+
+ private:
   void refill();
+  std::size_t read_block(char* to, std::size_t room);
 
   std::string name_;
   int fd_ = -1;
-  std::size_t size_ = 0;  // 0 when unknown (a pipe)
+  std::istream* stream_ = nullptr;  // instead of fd_
+  std::size_t size_ = 0;  // 0 when unknown (a pipe, a stream)
   std::string buffer_;
   std::size_t begin_ = 0, end_ = 0;  // the unread part of buffer_
   bool eof_ = false;

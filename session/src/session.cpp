@@ -386,7 +386,7 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
     crs.name = "the survey's CRS";
     crs.wkt = points.crs_wkt;
   }
-  const std::vector<std::string> ids = points.has_ids() ? points.id : numbered_ids(points.size(), 1);
+  const std::vector<std::string> ids = points.has_ids() ? points.id.strings() : numbered_ids(points.size(), 1);
   EditSummary summary;
   {
     std::unordered_map<std::string, std::size_t> first_of_id;
@@ -430,7 +430,7 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
           continue;
         }
         site.insert_point(ids[i], {points.x[i], points.y[i], points.z[i], working.x[i], working.y[i],
-                                   points.has_descriptions() ? points.description[i] : std::string()});
+                                   points.has_descriptions() ? std::string(points.description[i]) : std::string()});
       }
       summary.added = points.size() - summary.warnings.size();
       VersionRecord record;
@@ -577,7 +577,7 @@ EditSummary Session::import(const io::PointTable& points, const std::string& poi
   edit.build = [&](Session& s, Edit& e, const SiteState&) {
     std::vector<std::string> ids;
     if (points.has_ids()) {
-      ids = points.id;
+      ids = points.id.strings();
     } else {
       // Numbered after the largest numeric id of the site.
       std::uint64_t largest = 0;
@@ -598,7 +598,7 @@ EditSummary Session::import(const io::PointTable& points, const std::string& poi
                        std::to_string(points.source_line[it->second]) + ")");
       const std::optional<PointState> old = s.memory_->state_of(ids[i]);
       if (old && !update) throw bad_edit(where + ": id '" + ids[i] + "' is in the site already (use --update to move it)");
-      std::string description = points.has_descriptions() ? points.description[i] : old ? old->description : "";
+      std::string description = points.has_descriptions() ? std::string(points.description[i]) : old ? old->description : "";
       const PointState p =
           state_in_frame(s.memory_->frame, points.x[i], points.y[i], points.z[i], std::move(description), points_name,
                          points.source_line[i]);

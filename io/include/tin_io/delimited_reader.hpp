@@ -89,11 +89,14 @@ struct ColumnSpec {
 // Throws ParseError("--columns", 0, reason).
 ColumnSpec parse_column_spec(std::string_view text);
 
-PointTable read_delimited_points(const std::filesystem::path& path, const ColumnSpec& columns = {});
+// Files and streams are read in blocks of 1 MiB, never whole. `attributes`
+// skip: the id and description columns are not stored.
+PointTable read_delimited_points(const std::filesystem::path& path, const ColumnSpec& columns = {},
+                                 PointAttributes attributes = PointAttributes::read);
 // name_for_errors takes the place of PATH.
 PointTable read_delimited_points(std::istream& in, const std::string& name_for_errors,
-                                 const ColumnSpec& columns = {});
+                                 const ColumnSpec& columns = {}, PointAttributes attributes = PointAttributes::read);
 PointTable parse_delimited_points(std::string_view text, const std::string& name_for_errors,
-                                  const ColumnSpec& columns = {});
+                                  const ColumnSpec& columns = {}, PointAttributes attributes = PointAttributes::read);
 
 }  // namespace tin::io

@@ -18,6 +18,12 @@
 // empty, keeps only those (2 = ground, 9 = water in the ASPRS table).
 // GeoTIFF key records (34735) are not turned into WKT.
 //
+// Files and streams are read piecewise: the header, the variable length
+// records, then the point records about 1 MiB at a time (whole records,
+// by the header's record length), then the extended records; the input is
+// never held whole. A stream is read forward only, and its size (for the
+// messages below, which are the same as a file's) is known at its end.
+//
 // Errors are ParseError with line 0, what() "PATH: byte OFFSET: REASON" for a
 // bad header (OFFSET the field's position), one of:
 //   PATH: byte 0: not a LAS file (it does not start with 'LASF')
@@ -36,14 +42,18 @@
 //   PATH: byte 96: point data offset 5000 lies past the end of the file (4000 bytes)
 //   PATH: byte 327: truncated point data: 1000 records of 28 bytes do not fit in the 27990 bytes from here to the end
 //   PATH: byte 255: record 2: X 2147483647 * scale 1e+300 + offset 0 is not finite
+//   PATH: byte 9000: a stream cannot go back to this byte (read up to byte 12000); read the LAS file from a file
+//              (a stream whose extended records lie before the end of its point data)
 //   PATH: no points in input
 //   PATH: no points of class 2 in input (1000 points read)
 //   PATH: cannot open: <strerror text>      PATH: cannot read: <strerror text>
+//   (streams: "cannot read: input stream failed")
 //   PATH: out of memory while reading points
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +67,7 @@ struct LasReadOptions {
 };
 
 PointTable read_las(const std::filesystem::path& path, const LasReadOptions& options = {});
+PointTable read_las(std::istream& in, const std::string& name_for_errors, const LasReadOptions& options = {});
 PointTable parse_las(std::string_view bytes, const std::string& name_for_errors, const LasReadOptions& options = {});
 
 }  // namespace tin::io

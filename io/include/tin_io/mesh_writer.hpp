@@ -63,11 +63,18 @@
 
 #include "tin_io/mesh.hpp"
 #include "tin_io/mesh_format.hpp"
+#include "tin_io/mesh_source.hpp"
 
 namespace tin::io {
 
 void write_mesh(const std::filesystem::path& path, const MeshView& mesh);
 // With an explicit format, whatever the extension.
 void write_mesh(const std::filesystem::path& path, const MeshView& mesh, MeshFormat format);
+// From a source that hands out the mesh in blocks (mesh_source.hpp): OFF, PLY
+// and OBJ are written block by block, with no copy of the mesh; LandXML and
+// GeoPackage from a copy (their writers take the whole mesh). The bytes, the
+// checks and the messages are those of the MeshView overload for the same
+// mesh without ids, descriptions and CRS.
+void write_mesh(const std::filesystem::path& path, const MeshSource& mesh, MeshFormat format);
 
 }  // namespace tin::io

@@ -7,10 +7,12 @@
 //   PATH: --columns applies to xyz and csv input, not las
 //   PATH: --class applies to las input, not xyz
 //   PATH: --elevation-field applies to ogr input, not las
+//   NAME: gdal input cannot be read from a stream: GDAL opens files by name   (also ogr)
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +29,9 @@ struct PointReadOptions {
   std::vector<std::uint8_t> classes;  // las; empty keeps all
   std::string elevation_field;        // ogr
   std::string id_field;               // ogr
+  // pnezd, penzd, and xyz/csv with id or description columns: skip leaves
+  // the table's id and description empty.
+  PointAttributes attributes = PointAttributes::read;
 };
 
 // The format read_point_table would use; throws the ParseError above when the
@@ -35,6 +40,11 @@ PointFormat resolve_point_format(const std::filesystem::path& path, const PointR
 
 // Throws ParseError (and nothing else).
 PointTable read_point_table(const std::filesystem::path& path, const PointReadOptions& options = {});
+// A stream (standard input): xyz unless options.format says otherwise; text
+// and LAS are read piecewise, as from a file. name_for_errors takes the place
+// of PATH.
+PointTable read_point_stream(std::istream& in, const std::string& name_for_errors,
+                             const PointReadOptions& options = {});
 
 // Appends `more` to `table` column by column. A column that only one side
 // has (ids, descriptions) is filled with empty strings on the other; the CRS

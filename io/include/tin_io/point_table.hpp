@@ -13,7 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "tin_io/text_column.hpp"
+
 namespace tin::io {
+
+// Whether a reader fills PointTable::id and ::description. Skipping them
+// saves their memory and most of a survey file's reading time when the
+// consumer drops them anyway (a PLY, OFF or OBJ output).
+enum class PointAttributes { read, skip };
 
 struct PointTable {
   std::vector<double> x;
@@ -24,11 +31,12 @@ struct PointTable {
   // 1-based cell number of a raster (row-major).
   std::vector<std::uint64_t> source_line;
   // Point numbers or names (PNEZD/PENZD, LandXML, vector layers); empty when
-  // the format has none, else as long as x.
-  std::vector<std::string> id;
+  // the format has none (or the reader was asked to skip them), else as long
+  // as x.
+  TextColumn id;
   // Free-text descriptions (PNEZD "D", a description field); empty when the
-  // format has none, else as long as x.
-  std::vector<std::string> description;
+  // format has none (or the reader skipped them), else as long as x.
+  TextColumn description;
   // The source's coordinate reference system as WKT, when it declares one
   // (GDAL rasters and layers, LAS WKT records); empty otherwise.
   std::string crs_wkt;

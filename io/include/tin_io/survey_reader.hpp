@@ -26,11 +26,12 @@
 //   PATH:LINE: easting '1e999' is out of double range
 //   PATH: no points in input
 //   PATH: cannot open: <strerror text>
-//   PATH: cannot read: <strerror text>
+//   PATH: cannot read: <strerror text>   (streams: "cannot read: input stream failed")
 //   PATH: out of memory while reading points
 #pragma once
 
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <string_view>
 
@@ -40,7 +41,13 @@ namespace tin::io {
 
 enum class SurveyOrder { pnezd, penzd };
 
-PointTable read_survey_points(const std::filesystem::path& path, SurveyOrder order);
-PointTable parse_survey_points(std::string_view text, const std::string& name_for_errors, SurveyOrder order);
+// Files and streams are read in blocks of 1 MiB, never whole. `attributes`
+// skip: the point numbers and descriptions are not stored.
+PointTable read_survey_points(const std::filesystem::path& path, SurveyOrder order,
+                              PointAttributes attributes = PointAttributes::read);
+PointTable read_survey_points(std::istream& in, const std::string& name_for_errors, SurveyOrder order,
+                              PointAttributes attributes = PointAttributes::read);
+PointTable parse_survey_points(std::string_view text, const std::string& name_for_errors, SurveyOrder order,
+                               PointAttributes attributes = PointAttributes::read);
 
 }  // namespace tin::io
