@@ -13,6 +13,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -27,6 +29,7 @@
 #include "tin_io/mesh.hpp"
 #include "tin_io/mesh_format.hpp"
 #include "tin_io/mesh_reader.hpp"
+#include "tin_io/mesh_source.hpp"
 #include "tin_io/mesh_writer.hpp"
 #include "tin_io/number_format.hpp"
 #include "tin_io/delimited_reader.hpp"
@@ -544,6 +547,56 @@ TEST(WriteMeshErrors, InvalidMeshIsRejectedBeforeTouchingDisk) {
 
   EXPECT_EQ(read_text(path), "previous\n");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"m.off"});
+}
+
+namespace {
+
+// A mesh handed out one element per block, the smallest blocks a writer can get.
+class OneByOne final : public MeshSource {
+ public:
+  explicit OneByOne(const Mesh& mesh) : mesh_(mesh) {}
+  std::size_t vertex_count() const override { return mesh_.vertices.size(); }
+  std::size_t triangle_count() const override { return mesh_.triangles.size(); }
+  void each_vertex_block(const std::function<void(VertexBlock)>& take) const override {
+    for (const auto& v : mesh_.vertices) take(VertexBlock(&v, 1));
+  }
+  void each_triangle_block(const std::function<void(TriangleBlock)>& take) const override {
+    for (const auto& t : mesh_.triangles) take(TriangleBlock(&t, 1));
+  }
+
+ private:
+  const Mesh& mesh_;
+};
+
+}  // namespace
+
+TEST(WriteMesh, FromASourceTheSameBytesAsFromAView) {
+  TempDir from_view, from_source;
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);  // LandXML's date and time
+  const Mesh mesh = small_mesh();
+  for (const MeshFormat format :
+       {MeshFormat::off, MeshFormat::ply, MeshFormat::ply_ascii, MeshFormat::obj, MeshFormat::landxml}) {
+    write_mesh(from_view / "m", mesh.view(), format);
+    write_mesh(from_source / "m", OneByOne(mesh), format);
+    EXPECT_EQ(read_text(from_source / "m"), read_text(from_view / "m")) << mesh_format_name(format);
+  }
+  ::unsetenv("SOURCE_DATE_EPOCH");
+}
+
+TEST(WriteMeshErrors, ABadSourceElementLeavesTheTargetUntouched) {
+  TempDir dir;
+  const fs::path path = dir / "m.ply";
+  write_text(path, "previous\n");
+  Mesh bad_index = small_mesh();
+  bad_index.triangles.push_back({0, 1, 4});
+  EXPECT_EQ(write_error_of([&] { write_mesh(path, OneByOne(bad_index), MeshFormat::ply); }),
+            path.string() + ": triangle 2 refers to vertex 4, but there are only 4 vertices");
+  Mesh bad_coord = small_mesh();
+  bad_coord.vertices[3][0] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(write_error_of([&] { write_mesh(path, OneByOne(bad_coord), MeshFormat::obj); }),
+            path.string() + ": vertex 3 has a non-finite coordinate");
+  EXPECT_EQ(read_text(path), "previous\n");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"m.ply"});
 }
 
 TEST(WriteMeshErrors, MissingDirectory) {

@@ -26,40 +26,64 @@ using detail::BlockWriter;
 }
 
 // A file that tin's own readers would reject must not be written.
-void validate_elements(const std::filesystem::path& path, const MeshSource& mesh, MeshFormat format) {
-  std::size_t i = 0;
-  mesh.each_vertex_block([&](MeshSource::VertexBlock block) {
-    for (const auto& v : block) {
-      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-        fail(path, "vertex " + std::to_string(i) + " has a non-finite coordinate");
-      ++i;
-    }
-  });
-  const std::size_t nv = mesh.vertex_count();
-  std::size_t t = 0;
-  mesh.each_triangle_block([&](MeshSource::TriangleBlock block) {
-    for (const auto& triangle : block) {
-      for (const std::uint32_t corner : triangle) {
-        if (corner >= nv)
-          fail(path, "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(corner) +
-                         ", but there are only " + std::to_string(nv) + " vertices");
-      }
-      ++t;
-    }
-  });
+void check_vertex(const std::filesystem::path& path, const std::array<double, 3>& v, std::size_t i) {
+  if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    fail(path, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+}
+
+void check_triangle(const std::filesystem::path& path, const std::array<std::uint32_t, 3>& triangle, std::size_t t,
+                    std::size_t nv) {
+  for (const std::uint32_t corner : triangle)
+    if (corner >= nv)
+      fail(path, "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(corner) +
+                     ", but there are only " + std::to_string(nv) + " vertices");
+}
+
+void check_count(const std::filesystem::path& path, std::size_t nv, MeshFormat format) {
   if ((format == MeshFormat::ply || format == MeshFormat::ply_ascii) &&
       nv > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     fail(path, "too many vertices for PLY 'int' indices");
 }
 
+// A source whose blocks are checked on their way to the writer, so that a
+// source is read once: a bad element stops the writing, and the temporary
+// file is removed (write_file_atomically), the target untouched.
+class CheckedSource final : public MeshSource {
+ public:
+  CheckedSource(const std::filesystem::path& path, const MeshSource& mesh) : path_(path), mesh_(mesh) {}
+  std::size_t vertex_count() const override { return mesh_.vertex_count(); }
+  std::size_t triangle_count() const override { return mesh_.triangle_count(); }
+  void each_vertex_block(const std::function<void(VertexBlock)>& take) const override {
+    std::size_t i = 0;
+    mesh_.each_vertex_block([&](VertexBlock block) {
+      for (const auto& v : block) check_vertex(path_, v, i++);
+      take(block);
+    });
+  }
+  void each_triangle_block(const std::function<void(TriangleBlock)>& take) const override {
+    std::size_t t = 0;
+    const std::size_t nv = mesh_.vertex_count();
+    mesh_.each_triangle_block([&](TriangleBlock block) {
+      for (const auto& triangle : block) check_triangle(path_, triangle, t++, nv);
+      take(block);
+    });
+  }
+
+ private:
+  const std::filesystem::path& path_;
+  const MeshSource& mesh_;
+};
+
 void validate(const std::filesystem::path& path, const MeshView& mesh, MeshFormat format) {
-  validate_elements(path, MeshViewSource(mesh), format);
   const std::size_t nv = mesh.vertices.size();
+  for (std::size_t i = 0; i < nv; ++i) check_vertex(path, mesh.vertices[i], i);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) check_triangle(path, mesh.triangles[t], t, nv);
   if (!mesh.vertex_ids.empty() && mesh.vertex_ids.size() != nv)
     fail(path, std::to_string(mesh.vertex_ids.size()) + " vertex ids for " + std::to_string(nv) + " vertices");
   if (!mesh.vertex_descriptions.empty() && mesh.vertex_descriptions.size() != nv)
     fail(path, std::to_string(mesh.vertex_descriptions.size()) + " vertex descriptions for " + std::to_string(nv) +
                    " vertices");
+  check_count(path, nv, format);
 }
 
 void append_xyz(std::string& out, const std::array<double, 3>& v) {
@@ -203,8 +227,8 @@ void write_mesh(const std::filesystem::path& path, const MeshSource& mesh, MeshF
     write_mesh(path, whole.view(), format);
     return;
   }
-  validate_elements(path, mesh, format);
-  write_file_atomically(path, [&](std::ostream& os) { write_elements_as(os, mesh, format); });
+  check_count(path, mesh.vertex_count(), format);
+  write_file_atomically(path, [&](std::ostream& os) { write_elements_as(os, CheckedSource(path, mesh), format); });
 }
 
 void write_mesh(const std::filesystem::path& path, const MeshView& mesh) {

@@ -56,7 +56,7 @@
 //   PATH: the coordinate reference system is not understood by GDAL   (.gpkg)
 //   PATH: cannot create GeoPackage: <GDAL's message>                   (.gpkg)
 //   and the failures listed in atomic_file.hpp.
-// The mesh is checked before anything is created on disk.
+// A MeshView is checked before anything is created on disk.
 #pragma once
 
 #include <filesystem>
@@ -74,7 +74,9 @@ void write_mesh(const std::filesystem::path& path, const MeshView& mesh, MeshFor
 // and OBJ are written block by block, with no copy of the mesh; LandXML and
 // GeoPackage from a copy (their writers take the whole mesh). The bytes, the
 // checks and the messages are those of the MeshView overload for the same
-// mesh without ids, descriptions and CRS.
+// mesh without ids, descriptions and CRS, but the source is read once: its
+// elements are checked as they are written, and a bad one removes the
+// temporary file (the target is untouched either way).
 void write_mesh(const std::filesystem::path& path, const MeshSource& mesh, MeshFormat format);
 
 }  // namespace tin::io
