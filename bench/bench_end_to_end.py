@@ -5,8 +5,10 @@ Writes the same random terrain (uniform in a 1 km square at UTM-like
 coordinates, elevations 0..1000 m, millimetre resolution) as XYZ, CSV with a
 header, PNEZD and LAS 1.2 (format 1), runs `tin build FILE -o OUT.ply --stats`
 on each, and prints the time split the command reports (read_s, project_s,
-triangulate_s, write_s) next to the wall time of the whole command. The goal
-(issue 7): the whole command at most 1.5x the triangulation alone.
+triangulate_s, write_s) next to the wall time of the whole command, and the
+process's peak resident set (per point: whole process, start-up included).
+The goals: the whole command at most 1.5x the triangulation alone (issue 7),
+at most 100 bytes per point (issue 10).
 
 usage: bench_end_to_end.py [--tin build-release/bin/tin] [--points 1000000]
                            [--reps 3] [--dir /tmp/tin-bench-e2e] [--json out.json]
@@ -18,6 +20,7 @@ import random
 import struct
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -59,17 +62,26 @@ def write_inputs(points, directory):
     return paths
 
 
+GNU_TIME = "/usr/bin/time"  # Debian's "time" package
+
+
 def run(tin, path, fmt, output):
     command = [tin, "build", path, "-o", output, "--stats"]
     if fmt == "pnezd":
         command += ["--format", "pnezd"]
-    start = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True)
-    wall = time.perf_counter() - start
-    if done.returncode != 0:
-        sys.exit(f"{' '.join(command)} failed: {done.stderr}")
-    stats = json.loads(done.stdout)
+    with tempfile.NamedTemporaryFile("r") as peak:
+        # GNU time's %M is the command's own peak resident set. (Not wait4 from
+        # here: a child's ru_maxrss starts at this process's, which holds the points.)
+        timed = [GNU_TIME, "-f", "%M", "-o", peak.name] + command if os.path.exists(GNU_TIME) else command
+        start = time.perf_counter()
+        done = subprocess.run(timed, capture_output=True, text=True)
+        wall = time.perf_counter() - start
+        if done.returncode != 0:
+            sys.exit(f"{' '.join(command)} failed: {done.stderr}")
+        stats = json.loads(done.stdout)
+        text = peak.read().strip()
     stats["wall_s"] = wall
+    stats["peak_rss_bytes"] = int(text.splitlines()[-1]) * 1024 if text else 0  # %M is in KiB
     return stats
 
 
@@ -88,14 +100,16 @@ def main():
     results = {}
     print(f"tin build of {args.points} points, best of {args.reps} (by wall time); seconds; "
           f"load average {os.getloadavg()[0]:.1f}")
-    print(f"{'format':7} {'MB':>6} {'read':>7} {'project':>8} {'triang.':>8} {'write':>7} {'wall':>7} {'read/tri':>9} {'wall/tri':>9}")
+    print(f"{'format':7} {'MB':>6} {'read':>7} {'project':>8} {'triang.':>8} {'write':>7} {'wall':>7} {'read/tri':>9} {'wall/tri':>9}"
+          f" {'peak MiB':>9} {'B/point':>8}")
     for fmt, path in paths.items():
         best = min((run(args.tin, path, fmt, output) for _ in range(args.reps)), key=lambda s: s["wall_s"])
         results[fmt] = best
         size = os.path.getsize(path) / 2**20
         print(f"{fmt:7} {size:6.1f} {best['read_s']:7.3f} {best.get('project_s', 0.0):8.3f} "
               f"{best['triangulate_s']:8.3f} {best['write_s']:7.3f} {best['wall_s']:7.3f} "
-              f"{best['read_s'] / best['triangulate_s']:9.2f} {best['wall_s'] / best['triangulate_s']:9.2f}")
+              f"{best['read_s'] / best['triangulate_s']:9.2f} {best['wall_s'] / best['triangulate_s']:9.2f}"
+              f" {best['peak_rss_bytes'] / 2**20:9.1f} {best['peak_rss_bytes'] / best['points_read']:8.1f}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)

@@ -56,7 +56,7 @@
 //   PATH: the coordinate reference system is not understood by GDAL   (.gpkg)
 //   PATH: cannot create GeoPackage: <GDAL's message>                   (.gpkg)
 //   and the failures listed in atomic_file.hpp.
-// A MeshView is checked before anything is created on disk.
+// The mesh is checked before anything is created on disk.
 #pragma once
 
 #include <filesystem>
