@@ -155,21 +155,21 @@ int build_command(const std::vector<std::string>& raw) {
   }
   io::PointTable& points = in.table;
   const std::size_t point_count = points.size();  // The columns are released one by one below.
-  const double read_s = seconds_since(read_start);
-
-  // Geographic or normalized input: triangulate the frame's working coordinates.
-  const auto project_start = Clock::now();
-  const std::optional<io::FittedFrame> fitted = fit_frame(geographic, points, in.paths.front());
-  std::vector<Point2> xy(points.size());
-  if (fitted) {
-    for (std::size_t i = 0; i < xy.size(); ++i) xy[i] = {fitted->working.x[i], fitted->working.y[i]};
-  } else {
-    for (std::size_t i = 0; i < xy.size(); ++i) xy[i] = {points.x[i], points.y[i]};
+  std::vector<Point2> xy(point_count);
+  if (!geographic.active) {
+    for (std::size_t i = 0; i < point_count; ++i) xy[i] = {points.x[i], points.y[i]};
     // The triangulation keeps the coordinates bit for bit, and the output
     // takes them from there: the columns' memory can go.
     release(points.x);
     release(points.y);
   }
+  const double read_s = seconds_since(read_start);
+
+  // Geographic or normalized input: triangulate the frame's working coordinates.
+  const auto project_start = Clock::now();
+  const std::optional<io::FittedFrame> fitted = fit_frame(geographic, points, in.paths.front());
+  if (fitted)
+    for (std::size_t i = 0; i < point_count; ++i) xy[i] = {fitted->working.x[i], fitted->working.y[i]};
   const double project_s = seconds_since(project_start);
 
   const auto triangulate_start = Clock::now();
