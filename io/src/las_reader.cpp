@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <system_error>
+#include <utility>
 
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
@@ -123,11 +124,17 @@ class ReadSource final : public ByteSource {
       position_ += sequential(buffer_.data(), static_cast<std::size_t>(
                                                   std::min<std::uint64_t>(buffer_.size(), offset - position_)));
     }
-    buffer_.resize(length);
-    std::size_t got = 0;
-    while (got < length && !at_end_) got += sequential(buffer_.data() + got, length - got);
-    position_ += got;
-    return std::string_view(buffer_.data(), got);
+    // In pieces, so that a length the input does not have (a corrupt
+    // header's claim) costs no more memory than the bytes that come.
+    buffer_.clear();
+    while (buffer_.size() < length && !at_end_) {
+      const std::size_t before = buffer_.size();
+      const std::size_t piece = std::min(length - before, std::size_t{1} << 20);
+      buffer_.resize(before + piece);
+      buffer_.resize(before + sequential(buffer_.data() + before, piece));
+    }
+    position_ += buffer_.size();
+    return buffer_;
   }
 
  private:
@@ -216,11 +223,20 @@ class LasParser {
   void read_header_fields(const Bytes& bytes) {
     point_offset_ = bytes.u32(96);
     const std::optional<std::uint64_t> size = source_.size();
+    // A stream learns its size by reading: the rest of the header and the
+    // records before the points are read here, so that a cut in them is
+    // reported where a file's size reports it, before the fields below.
+    if (!size && header_size_ > header_.size()) {
+      const std::size_t rest = header_size_ - header_.size();
+      if (source_.read(header_.size(), rest).size() < rest) truncated_header();
+    }
     if (size && *size < header_size_) truncated_header();
     if (point_offset_ < header_size_)
       fail(96, "point data offset " + std::to_string(point_offset_) + " lies inside the header (" +
                    std::to_string(header_size_) + " bytes)");
     if (size && point_offset_ > *size) offset_past_end();
+    records_ = std::string(source_.read(header_size_, point_offset_ - header_size_));
+    if (records_.size() < point_offset_ - header_size_) offset_past_end();  // a stream's or a shrunk file's end
     vlr_count_ = bytes.u32(100);
     const unsigned format = bytes.u8(104);
     if (format >= 128)
@@ -271,11 +287,7 @@ class LasParser {
 
   // The variable length records between the header and the point data.
   void read_records() {
-    const std::string_view region = source_.read(header_size_, point_offset_ - header_size_);
-    if (region.size() < point_offset_ - header_size_) {
-      if (file_size() < header_size_) truncated_header();
-      offset_past_end();
-    }
+    const std::string_view region = records_;
     const Bytes bytes(region);
     std::size_t at = 0;  // in region; the file's offset is header_size_ + at
     const std::size_t end = region.size();
@@ -338,6 +350,9 @@ class LasParser {
     // A stream's count is only a claim until the records are there.
     if (!filter && size) table_.reserve(static_cast<std::size_t>(point_count_));
     const std::size_t records_per_chunk = std::max<std::size_t>(1, chunk_bytes / record_length_);
+    // A stream's first bad record waits until all its records are known to
+    // be there: a file with too few records says so before any record.
+    std::optional<std::pair<std::uint64_t, std::string>> bad_record;
     for (std::uint64_t first = 0; first < point_count_; first += records_per_chunk) {
       const std::size_t records = static_cast<std::size_t>(std::min<std::uint64_t>(records_per_chunk, point_count_ - first));
       const std::uint64_t chunk_offset = point_offset_ + first * record_length_;
@@ -345,31 +360,36 @@ class LasParser {
       if (chunk.size() < records * record_length_) truncated_points();
       const Bytes bytes(chunk);
       std::size_t at = 0;
-      for (std::size_t r = 0; r < records; ++r, at += record_length_) {
+      for (std::size_t r = 0; r < records && !bad_record; ++r, at += record_length_) {
         if (filter && !keep_class[bytes.u8(at + class_byte) & class_mask]) continue;
         const std::uint64_t k = first + r;
         std::array<double, 3> xyz;
-        for (std::size_t a = 0; a < 3; ++a) {
+        for (std::size_t a = 0; a < 3 && !bad_record; ++a) {
           const std::int32_t raw = bytes.i32(at + 4 * a);
           xyz[a] = raw * scale_[a] + offset_[a];
           // A huge scale factor or offset can overflow (found by fuzz_las).
           if (!std::isfinite(xyz[a]))
-            fail(chunk_offset + at + 4 * a, "record " + std::to_string(k + 1) + ": " + axis_names[a] + " " +
-                                                std::to_string(raw) + " * scale " + format_double(scale_[a]) +
-                                                " + offset " + format_double(offset_[a]) + " is not finite");
+            bad_record.emplace(chunk_offset + at + 4 * a,
+                               "record " + std::to_string(k + 1) + ": " + axis_names[a] + " " + std::to_string(raw) +
+                                   " * scale " + format_double(scale_[a]) + " + offset " + format_double(offset_[a]) +
+                                   " is not finite");
         }
+        if (bad_record && size) fail(bad_record->first, bad_record->second);
+        if (bad_record) break;
         table_.x.push_back(xyz[0]);
         table_.y.push_back(xyz[1]);
         table_.z.push_back(xyz[2]);
         table_.source_line.push_back(k + 1);
       }
     }
+    if (bad_record) fail(bad_record->first, bad_record->second);
   }
 
   ByteSource& source_;
   const std::string& name_;
   const LasReadOptions& options_;
   std::string header_;
+  std::string records_;  // the variable length records: the bytes between the header and the points
   PointTable table_;
   unsigned minor_ = 0;
   std::size_t header_size_ = 0;
