@@ -26,7 +26,7 @@
 
 namespace tin::io::detail {
 
-inline constexpr std::uint32_t gdal_module_interface_version = 1;
+inline constexpr std::uint32_t gdal_module_interface_version = 2;  // 2: PointTable holds ids and descriptions as TextColumn.
 inline constexpr const char* gdal_module_entry_symbol = "tin_io_gdal_table";
 
 // What an entry point threw.
