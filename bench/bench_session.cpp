@@ -1,8 +1,10 @@
 // tin-bench-session: survey sessions through the library. For each size, a
-// site of uniform random points: the time to create it, a cold open (read
-// the points, batch build, triangle list) against a fresh batch build of the
-// same points, and the time per edit (add, remove, move, undo), each one
-// SQLite transaction on an open session. The whole command, process start
+// site of uniform random points: the time to create it; a cold open from the
+// stored slots (reading the pages, opening the TIN from them) against a cold
+// open that rebuilds the TIN from the points (a site whose slots are not
+// stored, as an upgraded one) and a plain batch build of the same points;
+// and the time per edit (add, remove, move, undo), each one SQLite
+// transaction on an open session. The whole command, process start
 // included, is bench_session.py's.
 //
 // usage: tin-bench-session [N...]   (default 10000 100000)
@@ -28,8 +30,8 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::stoul(argv[i]));
   if (sizes.empty()) sizes = {10000, 100000};
-  std::printf("%9s %9s %8s %8s %8s %8s %9s %9s %9s %8s %8s %8s %8s\n", "points", "create_s", "read_s", "build_s", "mirror_s",
-              "open_s", "fresh_s", "journal_s", "tri_rd_s", "add_ms", "remove_ms", "move_ms", "undo_ms");
+  std::printf("%9s %9s %9s %8s %8s %10s %9s %8s %9s %8s %8s\n", "points", "create_s", "slots_s", "read_s", "open_s",
+              "rebuild_s", "fresh_s", "add_ms", "remove_ms", "move_ms", "undo_ms");
   for (std::size_t n : sizes) {
     std::mt19937_64 random(n);
     std::uniform_real_distribution<double> coordinate(0.0, 1000.0);
@@ -45,40 +47,25 @@ int main(int argc, char** argv) {
     tin::session::Session::create(site, {&table, "points", std::nullopt, "create"});
     const double create_s = seconds_since(start);
 
+    // A cold open: a look (a diff of the current version with itself) on a
+    // session nothing has read yet.
+    auto cold_open = [&] {
+      tin::session::Session cold(site);
+      const std::uint64_t v = cold.state().current;
+      const auto begin = Clock::now();
+      cold.diff(v, v);
+      return std::pair(seconds_since(begin), cold.load_timing());
+    };
+    const auto [slots_s, timing] = cold_open();
+
     auto owned = std::make_unique<tin::session::Session>(site);
     tin::session::Session& session = *owned;
-    start = Clock::now();
-    session.add({"first", 500.5, 500.25, 1, std::nullopt}, "add");  // Opens cold, then the edit.
-    const double open_s = seconds_since(start);
-    const auto timing = session.load_timing();
-
-    // What opening from the stored triangles instead would read at least:
-    // the corners of every triangle row (the core has no constructor from
-    // a stored mesh; docs/sessions.md).
-    start = Clock::now();
-    std::size_t corner_sum = 0;
-    {
-      tin::session::Site stored(site);
-      stored.begin_read();
-      tin::session::Statement rows = stored.database().prepare("SELECT a, b, c FROM triangles");
-      while (rows.step()) corner_sum += static_cast<std::size_t>(rows.integer(0) + rows.integer(1) + rows.integer(2));
-      stored.rollback();
-    }
-    const double triangles_s = seconds_since(start);
-
     std::vector<tin::Point2> xy(n);
     for (std::size_t i = 0; i < n; ++i) xy[i] = {table.x[i], table.y[i]};
     start = Clock::now();
     tin::Triangulation fresh({.locate = tin::LocateMethod::walk, .record_changes = false, .max_versions = 0});
     fresh.insert_batch(xy, table.z);
     const double fresh_s = seconds_since(start);
-    // The same build with EditableTin's options (journal and change records
-    // on), to split the cold open's build: the core's bookkeeping, or the
-    // editor's key map.
-    start = Clock::now();
-    tin::Triangulation journaled({.locate = tin::LocateMethod::walk});
-    journaled.insert_batch(xy, table.z);
-    const double journaled_s = seconds_since(start);
 
     const int edits = 100;
     auto per_edit_ms = [&](auto&& edit) {
@@ -94,12 +81,19 @@ int main(int argc, char** argv) {
       session.move({std::to_string(k + 1001), coordinate(random), coordinate(random), 7, std::nullopt}, "move");
     });
     const double undo_ms = per_edit_ms([&](int) { session.undo(1); });
-    std::printf("%9zu %9.2f %8.3f %8.3f %8.3f %8.3f %9.3f %9.3f %9.3f %8.2f %8.2f %8.2f %8.2f\n", n, create_s,
-                timing.read_s, timing.build_s, timing.mirror_s, open_s, fresh_s, journaled_s, triangles_s, add_ms, remove_ms, move_ms, undo_ms);
-    std::fflush(stdout);
     owned.reset();
+    // The same site without its stored slots: the cold open rebuilds.
+    {
+      tin::session::Site stored(site);
+      stored.begin_edit();
+      stored.database().execute("DELETE FROM tin_slot_counts");
+      stored.commit();
+    }
+    const double rebuild_s = cold_open().first;
+    std::printf("%9zu %9.2f %9.3f %8.3f %8.3f %10.3f %9.3f %8.2f %9.2f %8.2f %8.2f\n", n, create_s, slots_s,
+                timing.read_s, timing.build_s, rebuild_s, fresh_s, add_ms, remove_ms, move_ms, undo_ms);
+    std::fflush(stdout);
     std::filesystem::remove(site);
-    if (corner_sum == 0) std::printf("(no triangles read)\n");
   }
   return 0;
 }

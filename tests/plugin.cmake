@@ -27,13 +27,16 @@ add_test(NAME paraview_pvpython
          COMMAND ${TIN_PVPYTHON} ${pv_script} ${pv_plugin} ${pv_points} ${pv_reference} ${pv_dir}/pvpython serial)
 add_test(NAME paraview_mpi_two_ranks
          COMMAND ${TIN_MPIEXEC} -n 2 ${TIN_PVBATCH} ${pv_script} ${pv_plugin} ${pv_points} ${pv_reference} ${pv_dir}/mpi mpi)
-# Rendering needs an X server: Debian's ParaView has GLX only.
+# Rendering needs an X server: Debian's ParaView has GLX only. Each test
+# searches for a free display from its own number (-n): run one after the
+# other, the second could otherwise take the number of a server that is
+# still shutting down and fail to start.
 add_test(NAME paraview_render
-         COMMAND ${TIN_XVFB_RUN} -a -s "-screen 0 1024x768x24" ${TIN_PVBATCH} --force-offscreen-rendering
+         COMMAND ${TIN_XVFB_RUN} -a -n 41 -s "-screen 0 1024x768x24" ${TIN_PVBATCH} --force-offscreen-rendering
                  ${pv_script} ${pv_plugin} ${pv_points} ${pv_reference} ${pv_dir}/render render)
 # The GUI ignores a --script's exit status: the script leaves a marker on success.
 add_test(NAME paraview_gui_smoke
-         COMMAND sh -c "rm -f '${pv_dir}/gui/gui-passed'; PV_PLUGIN_PATH='${TIN_PARAVIEW_PLUGIN_DIR}' TIN_PV_ARGS='${pv_plugin}|${pv_points}|${pv_reference}|${pv_dir}/gui|gui' '${TIN_XVFB_RUN}' -a -s '-screen 0 1024x768x24' '${TIN_PARAVIEW}' --script='${pv_script}' --exit; test -f '${pv_dir}/gui/gui-passed'")
+         COMMAND sh -c "rm -f '${pv_dir}/gui/gui-passed'; PV_PLUGIN_PATH='${TIN_PARAVIEW_PLUGIN_DIR}' TIN_PV_ARGS='${pv_plugin}|${pv_points}|${pv_reference}|${pv_dir}/gui|gui' '${TIN_XVFB_RUN}' -a -n 61 -s '-screen 0 1024x768x24' '${TIN_PARAVIEW}' --script='${pv_script}' --exit; test -f '${pv_dir}/gui/gui-passed'")
 set_tests_properties(paraview_pvbatch paraview_pvpython paraview_mpi_two_ranks paraview_render paraview_gui_smoke
                      PROPERTIES FIXTURES_REQUIRED paraview_terrain ENVIRONMENT "${pv_environment}"
                                 LABELS paraview TIMEOUT 300)

@@ -37,6 +37,7 @@ void Triangulation::clear_mesh() {
   free_triangles_.clear();
   live_vertex_count_ = 0;
   if (walk_starts_) walk_starts_->clear();
+  steps_on_coarse_walk_starts_ = 0;
   stats_ = {};
   last_triangle_ = make_triangle(FramePredicates::frame_vertex(0), FramePredicates::frame_vertex(1),
                                  FramePredicates::frame_vertex(2));
@@ -165,9 +166,20 @@ InsertResult Triangulation::insert(Point2 p, double z, std::optional<std::uint64
   const VertexId v = add_vertex_slot(p, z);
   Location where;
   if (walk_starts_) {
-    if (live_vertex_count_ >= WalkStarts::kMinimumPoints && live_vertex_count_ > 2 * walk_starts_->cell_count())
+    // The grid is rebuilt, O(n), once it is too coarse and the walks it
+    // would have shortened have cost about as much (the steps since it went
+    // coarse reach n): amortized O(1) a step, and a few edits after a batch
+    // build or an opening (Triangulation::open_slots) walk from the last
+    // triangle, O(sqrt n) each, without paying O(n) for a grid first.
+    const bool coarse =
+        live_vertex_count_ >= WalkStarts::kMinimumPoints && live_vertex_count_ > 2 * walk_starts_->cell_count();
+    if (coarse && steps_on_coarse_walk_starts_ >= live_vertex_count_) {
       rebuild_walk_starts();
+      steps_on_coarse_walk_starts_ = 0;
+    }
+    const std::uint64_t moves_before = stats_.point_moves;
     where = walk(p, walk_start(p), &stats_.point_moves);
+    if (coarse) steps_on_coarse_walk_starts_ += stats_.point_moves - moves_before;
   } else {
     where = locate_vertex(v);
   }

@@ -5,8 +5,9 @@
 // triangles to reach a random point; from a vertex of the point's own cell, a
 // constant number on evenly spread points (a few per cell). Points outside
 // the box use the nearest border cell. The grid is rebuilt, O(n), when the
-// live points outnumber twice its cells, so its cost is amortized O(1) per
-// insertion; a cell whose vertex died is skipped for a neighbouring one.
+// live points outnumber twice its cells and the walks since have cost n
+// steps, so its cost is amortized O(1) per step; a cell whose vertex died is
+// skipped for a neighbouring one.
 // The start changes only how far the walk goes, never what it finds: the
 // triangulation is unique, so the results are those of any other start.
 #pragma once

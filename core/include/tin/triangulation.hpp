@@ -340,6 +340,7 @@ class Triangulation {
   std::unique_ptr<HistoryDag> dag_;
   std::unique_ptr<PointBuckets> buckets_;
   std::unique_ptr<WalkStarts> walk_starts_;  // LocateMethod::walk: where online insertions start walking.
+  std::uint64_t steps_on_coarse_walk_starts_ = 0;  // Walk steps since the grid became too coarse.
   std::unique_ptr<Journal> journal_;
   std::uint64_t requests_ = 0;                    // t: insertions and deletions requested so far.
   std::uint64_t requests_at_reorganization_ = 0;  // t0.
