@@ -480,6 +480,34 @@ TEST(Site, ALayout1SiteIsUpgradedAfterACopyIsKept) {
                                    Site::upgrade_backup(other).string() + " exists already");
 }
 
+TEST(Site, ASiteWithoutItsSlotsIsRebuiltAndStoresThemAgain) {
+  TempDir dir("restore_slots");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  for (int i = 0; i < 3000; ++i) model[std::to_string(i)] = {double(i % 61) + (i % 7) * 0.125, double(i / 61), double(i)};
+  const io::PointTable points = table_of(model);
+  Session::create(site, {&points, "p.txt", std::nullopt, "create"});
+  {
+    Session s(site);
+    const std::string script = [&] {
+      std::string text;
+      for (int i = 0; i < 3000; i += 2) text += "remove " + std::to_string(i) + "\n";
+      return text;
+    }();
+    s.apply(script, "thin.txt", "apply");
+    for (int i = 0; i < 3000; i += 2) model.erase(std::to_string(i));
+  }
+  // Without its slot counts the site is rebuilt from its points, a TIN of
+  // fewer slots than the pages the site holds: those must not survive.
+  execute_sql(site, "DELETE FROM tin_slot_counts");
+  Session(site).add({"a", 20.0625, 3.5, 1, std::nullopt}, "add a");
+  model["a"] = {20.0625, 3.5, 1};
+  expect_site_holds(site, model, "rebuilt and stored");
+  Session(site).add({"b", 30.0625, 7.5, 2, std::nullopt}, "add b");  // From the slots stored afresh.
+  model["b"] = {30.0625, 7.5, 2};
+  expect_site_holds(site, model, "opened from the new slots");
+}
+
 TEST(Site, StoredSlotsThatAreNotATinAreRefused) {
   TempDir dir("slots");
   Model model;

@@ -351,6 +351,7 @@ void Session::store_slots() {
     for (std::size_t p = from / kSlotsPerPage; p * kSlotsPerPage < to; ++p) pages.push_back(std::uint32_t(p));
   };
   if (!m.slots_stored) {
+    site_.delete_slot_pages();  // Pages of an older TIN, if any, would not match the counts.
     pages_upto(vertex_pages, 0, t.vertex_slot_count());
     pages_upto(triangle_pages, 0, t.triangle_slot_count());
   } else {

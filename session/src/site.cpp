@@ -424,6 +424,8 @@ void Site::read_slot_pages(SlotKind kind,
   s.reset();
 }
 
+void Site::delete_slot_pages() { cached(21, "DELETE FROM tin_slots").run(); }
+
 void Site::write_slot_page(SlotKind kind, std::uint32_t page, std::span<const std::uint8_t> data) {
   cached(20, "INSERT OR REPLACE INTO tin_slots VALUES(?, ?)").bind(1, slot_page_id(kind, page)).bind_blob(2, data).run();
 }

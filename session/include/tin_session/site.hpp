@@ -170,6 +170,7 @@ class Site {
   void read_slot_pages(SlotKind kind,
                        const std::function<void(std::uint32_t page, std::span<const std::uint8_t> data)>& each);
   void write_slot_page(SlotKind kind, std::uint32_t page, std::span<const std::uint8_t> data);
+  void delete_slot_pages();  // All of them, before the slots are written afresh.
 
   // --- The layers ----------------------------------------------------------
   std::int64_t insert_point(const std::string& id, const PointState& point);
