@@ -6,6 +6,8 @@
 #include <iostream>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "arguments.hpp"
 #include "command_options.hpp"
@@ -175,10 +177,17 @@ int build_command(const std::vector<std::string>& raw) {
   const auto triangulate_start = Clock::now();
   Triangulation tin(options);
   Progress progress("triangulate", quiet);
-  const BatchResult batch =
-      tin.insert_batch(xy, points.z, order, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  // The core takes the arrays over and permutes them into its own, instead of
+  // copying them while they stay alive (24 bytes per point at the peak). The
+  // z column goes with them unless merging duplicates or the frame's output
+  // still reads the input's z.
+  const bool z_read_later = fitted || duplicate_policy == DuplicatePolicy::keep_last ||
+                            duplicate_policy == DuplicatePolicy::average;
+  std::vector<double> z = z_read_later ? points.z : std::exchange(points.z, {});
+  BatchResult batch = tin.insert_batch(std::move(xy), std::move(z), order, [&](std::size_t done, std::size_t total) {
+    progress.update(done, total);
+  });
   progress.finish();
-  release(xy);
   const double triangulate_s = seconds_since(triangulate_start);
 
   // The first point of each vertex; for keep-last and average, the z that
@@ -226,13 +235,17 @@ int build_command(const std::vector<std::string>& raw) {
   std::vector<bool> repeated(point_count, false);
   for (const DuplicatePoint& d : batch.duplicates) repeated[d.input_index] = true;
   std::vector<VertexId> vertex_order;
-  std::vector<std::size_t> input_of_vertex;
+  std::vector<std::size_t> input_of_vertex;  // Only the frame and the points' attributes read it.
+  const bool mesh_copy = fitted || io::holds_point_attributes(format);
   vertex_order.reserve(point_count - batch.duplicates.size());
-  input_of_vertex.reserve(vertex_order.capacity());
-  for (std::size_t i = 0; i < point_count; ++i)
-    if (!repeated[i]) vertex_order.push_back(batch.vertex_of_input[i]), input_of_vertex.push_back(i);
+  if (mesh_copy) input_of_vertex.reserve(vertex_order.capacity());
+  for (std::size_t i = 0; i < point_count; ++i) {
+    if (repeated[i]) continue;
+    vertex_order.push_back(batch.vertex_of_input[i]);
+    if (mesh_copy) input_of_vertex.push_back(i);
+  }
   std::size_t vertex_count = 0, triangle_count = 0;
-  if (fitted || io::holds_point_attributes(format)) {
+  if (mesh_copy) {
     io::Mesh mesh = export_mesh(tin, vertex_order);
     if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
     if (!z_of_vertex.empty())
@@ -243,7 +256,10 @@ int build_command(const std::vector<std::string>& raw) {
     io::write_mesh(output, mesh.view(), format);
     vertex_count = mesh.vertices.size(), triangle_count = mesh.triangles.size();
   } else {
-    // OFF, PLY and OBJ straight from the triangulation, without a copy.
+    // OFF, PLY and OBJ straight from the triangulation, without a copy. The
+    // line numbers served the messages above: the write needs the vertices only.
+    release(batch.vertex_of_input);
+    release(points.source_line);
     const TriangulationMesh mesh(tin, vertex_order, z_of_vertex);
     io::write_mesh(output, mesh, format);
     vertex_count = mesh.vertex_count(), triangle_count = mesh.triangle_count();

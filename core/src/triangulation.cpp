@@ -207,10 +207,7 @@ void Triangulation::relabel_vertex(VertexId from, VertexId to) {
   vertex_triangle_[from.value()] = TriangleId::none();
 }
 
-BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::span<const double> z,
-                                        InsertionOrder order, const BatchProgress& progress) {
-  assert(z.empty() || z.size() == points.size());
-  begin_update();
+std::vector<std::uint32_t> Triangulation::insertion_sequence(std::span<const Point2> points, InsertionOrder order) {
   if (order == InsertionOrder::automatic)
     order = options_.locate == LocateMethod::walk ? InsertionOrder::spatial : InsertionOrder::random;
   std::vector<std::uint32_t> sequence;
@@ -221,7 +218,39 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
       sequence.resize(points.size());
       for (std::uint32_t i = 0; i < sequence.size(); ++i) sequence[i] = i;
   }
+  return sequence;
+}
 
+namespace {
+
+// points[k] and z[k] become the old points[sequence[k]] and z[sequence[k]],
+// in place, by one swap per slot. `position` (where each input point lies
+// now, as a slot number) and `input_at` (which input point lies at a slot)
+// are 4 bytes per point each; the caller lends `position`. Following the
+// permutation's cycles instead needs only a bit per point, but it is a chain
+// of dependent cache misses: at 10^7 points it cost 5 s against 1 s here,
+// where the swaps of successive slots are independent and their misses overlap.
+void permute_in_place(std::vector<Point2>& points, std::vector<double>& z, std::span<const std::uint32_t> sequence,
+                      std::span<VertexId> position) {
+  std::vector<std::uint32_t> input_at(sequence.size());
+  for (std::uint32_t i = 0; i < sequence.size(); ++i) position[i] = VertexId(input_at[i] = i);
+  for (std::uint32_t k = 0; k < sequence.size(); ++k) {
+    const std::uint32_t from = position[sequence[k]].value();  // >= k: that point is not placed yet.
+    std::swap(points[k], points[from]);
+    std::swap(z[k], z[from]);
+    const std::uint32_t moved = input_at[k];  // The point that lay at k now lies at `from`.
+    position[moved] = VertexId(from);
+    input_at[from] = moved;
+  }
+}
+
+}  // namespace
+
+BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::span<const double> z,
+                                        InsertionOrder order, const BatchProgress& progress) {
+  assert(z.empty() || z.size() == points.size());
+  begin_update();
+  const std::vector<std::uint32_t> sequence = insertion_sequence(points, order);
   // Handles follow the insertion order, so that points inserted one after the
   // other (neighbours, in the spatial order) are neighbours in memory too.
   const std::uint32_t first = static_cast<std::uint32_t>(points_.size());
@@ -233,6 +262,38 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
     assert(std::isfinite(points[i].x) && std::isfinite(points[i].y));
     add_vertex_slot(points[i], z.empty() ? 0.0 : z[i]);
   }
+  return insert_slots(first, sequence, progress, {});
+}
+
+BatchResult Triangulation::insert_batch(std::vector<Point2>&& points, std::vector<double>&& z, InsertionOrder order,
+                                        const BatchProgress& progress) {
+  assert(z.empty() || z.size() == points.size());
+  begin_update();
+  const std::vector<std::uint32_t> sequence = insertion_sequence(points, order);
+  // The same slots as the copying overload, made by permuting the caller's
+  // arrays into insertion order where they lie.
+  if (z.empty()) z.assign(points.size(), 0.0);
+  BatchResult result;
+  result.vertex_of_input.resize(points.size());  // Filled by insert_slots(); scratch until then.
+  permute_in_place(points, z, sequence, result.vertex_of_input);
+  for ([[maybe_unused]] const Point2& p : points) assert(std::isfinite(p.x) && std::isfinite(p.y));
+  const std::uint32_t first = static_cast<std::uint32_t>(points_.size());
+  if (points_.empty()) {
+    points_ = std::move(points);
+    elevations_ = std::move(z);
+  } else {
+    points_.insert(points_.end(), points.begin(), points.end());
+    elevations_.insert(elevations_.end(), z.begin(), z.end());
+    points = {};
+    z = {};
+  }
+  vertex_triangle_.resize(points_.size(), TriangleId::none());
+  triangles_.reserve(triangles_.size() + 2 * sequence.size() + 16);
+  return insert_slots(first, sequence, progress, std::move(result));
+}
+
+BatchResult Triangulation::insert_slots(std::uint32_t first, std::span<const std::uint32_t> sequence,
+                                        const BatchProgress& progress, BatchResult result) {
   auto input_of = [&](VertexId v) { return sequence[v.value() - first]; };
   auto in_batch = [&](VertexId v) { return v.value() >= first && v.value() < first + sequence.size(); };
 
@@ -246,8 +307,9 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
     }
   }
 
-  BatchResult result;
-  result.vertex_of_input.resize(points.size());
+  result.vertex_of_input.resize(sequence.size());  // Every entry is written below.
+  result.duplicates.clear();
+  std::vector<VertexId> duplicate_slots;  // Per duplicate, a slot holding its (x, y).
   for (std::uint32_t k = 0; k < sequence.size(); ++k) {
     if (progress && (k & 0xFFFFu) == 0) progress(k, sequence.size());
     const VertexId v(first + k);
@@ -255,6 +317,7 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
     result.vertex_of_input[sequence[k]] = inserted.vertex;
     if (inserted.inserted) continue;
     const VertexId kept = inserted.vertex;
+    duplicate_slots.push_back(v);
     if (in_batch(kept) && input_of(kept) > sequence[k]) {
       // The point inserted first came later in the input: the earlier one takes its place.
       relabel_vertex(kept, v);
@@ -264,7 +327,8 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
     }
   }
   // Chains of equal points may have moved the kept vertex more than once.
-  for (DuplicatePoint& d : result.duplicates) d.kept = find_vertex(points[d.input_index]);
+  for (std::size_t i = 0; i < result.duplicates.size(); ++i)
+    result.duplicates[i].kept = find_vertex(points_[duplicate_slots[i].value()]);
   std::sort(result.duplicates.begin(), result.duplicates.end(),
             [](const DuplicatePoint& a, const DuplicatePoint& b) { return a.input_index < b.input_index; });
   for (const DuplicatePoint& d : result.duplicates) {
@@ -272,7 +336,7 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
     if (in_batch(d.kept)) result.vertex_of_input[input_of(d.kept)] = d.kept;
   }
   if (buckets_) buckets_->clear();
-  end_update(points.size() - result.duplicates.size());
+  end_update(sequence.size() - result.duplicates.size());
   if (progress) progress(sequence.size(), sequence.size());
   return result;
 }

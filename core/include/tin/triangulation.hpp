@@ -163,6 +163,14 @@ class Triangulation {
   using BatchProgress = std::function<void(std::size_t done, std::size_t total)>;
   BatchResult insert_batch(std::span<const Point2> points, std::span<const double> z = {},
                            InsertionOrder order = InsertionOrder::automatic, const BatchProgress& progress = {});
+  // The same batch, the same handles and triangles, with the arrays taken
+  // over: they are permuted into insertion order where they lie (4 bytes per
+  // point aside while permuting) and become the vertex arrays, instead of being copied while
+  // the caller keeps them alive. That saves their 24 bytes per point at a
+  // bulk build's peak when the triangulation has no vertex slots yet; with
+  // slots issued already, the permuted arrays are appended and then freed.
+  BatchResult insert_batch(std::vector<Point2>&& points, std::vector<double>&& z,
+                           InsertionOrder order = InsertionOrder::automatic, const BatchProgress& progress = {});
 
   // Removes a live vertex, hull vertices included, by the paper's method:
   // the Delaunay triangulation of its star polygon (found in place for small
@@ -285,6 +293,12 @@ class Triangulation {
   // insertion.cpp (split, flip, SwapTest), point_location.cpp (walk, buckets),
   // validation.cpp.
   VertexId add_vertex_slot(Point2 p, double z);
+  std::vector<std::uint32_t> insertion_sequence(std::span<const Point2> points, InsertionOrder order);
+  // A batch's second half: its points are in slots first, first + 1, ... in
+  // the order `sequence` (input index per slot). `result` lends its memory
+  // (vertex_of_input may hold anything of the batch's size).
+  BatchResult insert_slots(std::uint32_t first, std::span<const std::uint32_t> sequence,
+                           const BatchProgress& progress, BatchResult result);
   InsertResult insert_vertex(VertexId v, const Location& where);
   Location locate_vertex(VertexId v);
   Location walk(const Point2& p, TriangleId start, std::uint64_t* moves) const;
