@@ -165,10 +165,11 @@ class Triangulation {
                            InsertionOrder order = InsertionOrder::automatic, const BatchProgress& progress = {});
   // The same batch, the same handles and triangles, with the arrays taken
   // over: they are permuted into insertion order where they lie (4 bytes per
-  // point aside while permuting) and become the vertex arrays, instead of being copied while
-  // the caller keeps them alive. That saves their 24 bytes per point at a
-  // bulk build's peak when the triangulation has no vertex slots yet; with
-  // slots issued already, the permuted arrays are appended and then freed.
+  // point aside while permuting) and become the vertex arrays, instead of
+  // being copied while the caller keeps them alive. That saves their 24
+  // bytes per point at a bulk build's peak when the triangulation has no
+  // vertex slots yet; with slots issued already, the permuted arrays are
+  // appended (a copy, as with spans) and then freed.
   BatchResult insert_batch(std::vector<Point2>&& points, std::vector<double>&& z,
                            InsertionOrder order = InsertionOrder::automatic, const BatchProgress& progress = {});
 
