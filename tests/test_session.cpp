@@ -506,6 +506,23 @@ TEST(Site, ASiteWithoutItsSlotsIsRebuiltAndStoresThemAgain) {
   Session(site).add({"b", 30.0625, 7.5, 2, std::nullopt}, "add b");  // From the slots stored afresh.
   model["b"] = {30.0625, 7.5, 2};
   expect_site_holds(site, model, "opened from the new slots");
+
+  // Sparse fids (a site rebuilt after many edits): the fid index is then a
+  // sorted list rather than an array by fid.
+  {
+    Site stored(site);
+    stored.begin_edit();
+    stored.database().execute(
+        "UPDATE points SET fid = fid * 100000; UPDATE triangles SET a = a * 100000, b = b * 100000, c = c * 100000;"
+        "DELETE FROM tin_slot_counts");
+    stored.commit();
+  }
+  Session(site).remove("1", "remove 1");  // Rebuilt, then stored with the sparse fids.
+  model.erase("1");
+  expect_site_holds(site, model, "sparse fids, rebuilt");
+  Session(site).move({"3", 33.25, 9.5, 4, std::nullopt}, "move 3");  // Opened from the slots.
+  model["3"] = {33.25, 9.5, 4};
+  expect_site_holds(site, model, "sparse fids, from the slots");
 }
 
 TEST(Site, StoredSlotsThatAreNotATinAreRefused) {

@@ -89,7 +89,11 @@ struct Session::Memory final : editing::KeyDirectory {
   std::size_t stored_vertex_slots = 0;
   bool slots_stored = false;
   std::vector<std::int64_t> fid_of_vertex;   // By handle; 0: none.
-  std::vector<std::uint32_t> vertex_of_fid;  // The vertices at opening, by fid.
+  // The live vertices at opening by fid: an array by fid while the fids are
+  // dense (they are SQLite's row ids: dense unless the site was rebuilt after
+  // many edits), else (fid, vertex) pairs sorted by fid.
+  std::vector<std::uint32_t> vertex_of_fid;
+  std::vector<std::pair<std::int64_t, std::uint32_t>> sparse_vertex_of_fid;
   std::vector<std::uint32_t> refidded;       // Stored vertex slots whose fid an edit changed.
   std::vector<TriangleId> written_slots;     // Triangle slots written since the site's were.
   // The points read from the site or made by edits, by handle.
@@ -121,14 +125,53 @@ struct Session::Memory final : editing::KeyDirectory {
     return state(v);
   }
 
+  // Fills the fid index from the opened TIN's live vertices; returns a
+  // vertex whose fid is not a point's own (not positive, or another's).
+  std::optional<std::uint32_t> index_fids(const Triangulation& t) {
+    std::int64_t largest = 0;
+    std::size_t live = 0;
+    for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+      if (t.is_live(VertexId(v))) {
+        if (fid_of_vertex[v] <= 0) return v;
+        largest = std::max(largest, fid_of_vertex[v]), ++live;
+      }
+    if (std::uint64_t(largest) <= 4 * std::uint64_t(live) + 65536) {
+      vertex_of_fid.assign(std::size_t(largest) + 1, 0xFFFFFFFFu);
+      for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+        if (t.is_live(VertexId(v))) {
+          if (vertex_of_fid[std::size_t(fid_of_vertex[v])] != 0xFFFFFFFFu) return v;
+          vertex_of_fid[std::size_t(fid_of_vertex[v])] = v;
+        }
+      return std::nullopt;
+    }
+    for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
+      if (t.is_live(VertexId(v))) sparse_vertex_of_fid.emplace_back(fid_of_vertex[v], v);
+    std::sort(sparse_vertex_of_fid.begin(), sparse_vertex_of_fid.end());
+    for (std::size_t k = 1; k < sparse_vertex_of_fid.size(); ++k)
+      if (sparse_vertex_of_fid[k].first == sparse_vertex_of_fid[k - 1].first) return sparse_vertex_of_fid[k].second;
+    return std::nullopt;
+  }
+  std::optional<std::uint32_t> vertex_of_stored_fid(std::int64_t fid) const {
+    if (!vertex_of_fid.empty() || sparse_vertex_of_fid.empty()) {
+      if (fid <= 0 || std::uint64_t(fid) >= vertex_of_fid.size() || vertex_of_fid[std::size_t(fid)] == 0xFFFFFFFFu)
+        return std::nullopt;
+      return vertex_of_fid[std::size_t(fid)];
+    }
+    const auto it = std::lower_bound(sparse_vertex_of_fid.begin(), sparse_vertex_of_fid.end(),
+                                     std::pair<std::int64_t, std::uint32_t>(fid, 0));
+    if (it == sparse_vertex_of_fid.end() || it->first != fid) return std::nullopt;
+    return it->second;
+  }
+
   // editing::KeyDirectory, for the vertices at opening.
   VertexId vertex_of(const editing::PointKey& key) const override {
     const std::optional<std::int64_t> fid = site.fid_of(std::string(key.view()));
     if (!fid) return VertexId::none();
-    if (*fid <= 0 || std::uint64_t(*fid) >= vertex_of_fid.size() || vertex_of_fid[std::size_t(*fid)] == 0xFFFFFFFFu)
+    const std::optional<std::uint32_t> v = vertex_of_stored_fid(*fid);
+    if (!v)
       throw SiteError(SiteError::Kind::bad_file, site.name() + ": the file is corrupt (point '" +
                                                      std::string(key.view()) + "' is not in the stored TIN)");
-    return VertexId(vertex_of_fid[std::size_t(*fid)]);
+    return VertexId(*v);
   }
   editing::PointKey key_of(VertexId v) const override {
     std::optional<std::pair<std::string, PointState>> stored = site.point_of_fid(fid_of_vertex[v.value()]);
@@ -284,17 +327,9 @@ void Session::load(bool journal) {
     std::optional<Triangulation> opened = Triangulation::open_slots(
         tin_options(journal), std::move(points), std::move(elevations), std::move(records), &problem);
     if (!opened) throw corrupt(problem);
-    std::int64_t largest_fid = 0;
-    for (std::uint32_t v = 0; v < vertex_slots; ++v)
-      if (opened->is_live(VertexId(v))) largest_fid = std::max(largest_fid, memory->fid_of_vertex[v]);
-    memory->vertex_of_fid.assign(std::size_t(largest_fid) + 1, 0xFFFFFFFFu);
-    for (std::uint32_t v = 0; v < vertex_slots; ++v)
-      if (opened->is_live(VertexId(v))) {
-        const std::int64_t fid = memory->fid_of_vertex[v];
-        if (fid <= 0 || memory->vertex_of_fid[std::size_t(fid)] != 0xFFFFFFFFu)
-          throw corrupt("vertex " + std::to_string(v) + " has fid " + std::to_string(fid) + ", not a point's own");
-        memory->vertex_of_fid[std::size_t(fid)] = v;
-      }
+    if (const std::optional<std::uint32_t> repeated = memory->index_fids(*opened))
+      throw corrupt("vertex " + std::to_string(*repeated) + " has fid " +
+                    std::to_string(memory->fid_of_vertex[*repeated]) + ", not a point's own");
     memory->tin.adopt(std::move(*opened), *memory);
     memory->stored_vertex_slots = vertex_slots;
     memory->slots_stored = true;

@@ -229,8 +229,8 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
           Database::Mode::read_write, wait_for_lock ? kWaitTimeoutMs : kBusyTimeoutMs) {
   statements_.resize(24);
   register_geometry_functions(db_.handle());
+  db_.execute("PRAGMA synchronous = FULL");  // Before an upgrade commits too.
   check_layout();
-  db_.execute("PRAGMA synchronous = FULL");
   // The slot pages are read whole at every open: mapped, SQLite hands them
   // out from the page cache without copying each through a read().
   db_.execute("PRAGMA mmap_size = 17179869184");
