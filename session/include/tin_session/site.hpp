@@ -42,6 +42,9 @@
 //   not a tin site (no tin_layout table)
 //   site layout version N is not this tin's (M): refusing to read it
 //   cannot upgrade the site from layout 1: the backup BACKUP exists already
+//   the file is corrupt (its stored TIN: REASON)            (Session, opening the slots:
+//                                                            Triangulation::open_slots's reasons, a page
+//                                                            missing or misshapen, a vertex's fid)
 //   the file is corrupt (SQLITE MESSAGE)                    (any read)
 //   site is locked by another edit                          (Kind::locked)
 #pragma once
