@@ -334,7 +334,6 @@ void Session::load(bool journal) {
     memory->stored_vertex_slots = vertex_slots;
     memory->slots_stored = true;
     load_timing_.build_s = seconds_since(build_start);
-    load_timing_.mirror_s = 0;
   } else {
     // No stored slots yet (a new or an upgraded site): build from the points.
     std::vector<editing::KeyedPoint> keyed;
@@ -362,13 +361,11 @@ void Session::load(bool journal) {
         memory->state_cache.emplace(v, std::move(states[i]));
         memory->fid_of_vertex[v] = fids[i];
       }
-    load_timing_.build_s = seconds_since(build_start);
-    const auto mirror_start = Clock::now();
     memory->stored_corners.resize(t.triangle_slot_count());
     for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot) memory->stored_corners[slot] = corners_of(t, slot);
     memory->stored_vertex_slots = t.vertex_slot_count();
     memory->slots_stored = false;
-    load_timing_.mirror_s = seconds_since(mirror_start);
+    load_timing_.build_s = seconds_since(build_start);
   }
   memory->tin.set_slot_watch(true);
   memory->generation = site_.state().generation;

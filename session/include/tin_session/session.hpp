@@ -117,10 +117,9 @@ class Session {
   SiteInfo info();
   // Where the last cold open (the first call, or one after another process's
   // edit) spent its time: reading the stored slots (or, on a site without
-  // them, the points), opening the TIN from them (or the batch build), and
-  // (a build only) listing its slots.
+  // them, the points), and opening the TIN from them (or the batch build).
   struct LoadTiming {
-    double read_s = 0, build_s = 0, mirror_s = 0;
+    double read_s = 0, build_s = 0;
   };
   LoadTiming load_timing() const { return load_timing_; }
 
