@@ -2,7 +2,7 @@
 // sequence and restore(), against CGAL's Delaunay_triangulation_2 (plain and
 // with Triangulation_hierarchy_2) on the same sequences in the same run.
 //
-//   tin-bench-dynamic [--quick] [--deletion] [--reps R] [--json PATH] [--write-steady-script DIR]
+//   tin-bench-dynamic [--quick] [--deletion | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]
 //
 // 1. deletion: remove 10% of n points (random vertices) from a built TIN, on
 //    uniform points and on an integer grid (cocircular everywhere), at 10^5
@@ -10,7 +10,9 @@
 // 2. steady state: n live points, then m operations alternating a removal of
 //    a random live point and the insertion of a new uniform point.
 // 3. pathological (Section 3): insert and delete the same point N times next
-//    to a probe; the probe's DAG depth with and without reorganization.
+//    to a probe; the probe's DAG depth with and without reorganization, and
+//    with the DAG reverted (the default), against CGAL's hierarchy;
+//    --pathological runs this part alone.
 // 4. restore: undo the last k versions of the steady state, against
 //    rebuilding that version from scratch.
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -258,58 +260,84 @@ void write_steady_script(std::size_t n, std::size_t m, const std::string& direct
   std::printf("wrote %s/base.xyz and %s/steady.txt\n", directory.c_str(), directory.c_str());
 }
 
-// 3. The pathological sequence: one point inserted and deleted N times.
+// 3. The pathological sequence: one point inserted and deleted N times,
+// with a probe next to it every fifth of the way. The paper's DAG with and
+// without reorganization, this project's default (the DAG reverted on each
+// deletion of the point just inserted), and CGAL's hierarchy on the same
+// requests.
 void pathological(std::size_t n, std::size_t repeats) {
-  for (bool reorganize : {true, false}) {
-    tin::Triangulation t(ours(tin::LocateMethod::history_dag, false, reorganize));
-    t.insert_batch(uniform_points(n, 6));
+  const std::vector<tin::Point2> base = uniform_points(n, 6);
+  const tin::Point2 q{0.5, 0.5}, probe{0.5000001, 0.5000001};
+  double hierarchy_ns = 0.0;
+  {
+    CgalHierarchy dt;
+    for (const tin::Point2& p : base) dt.insert({p.x, p.y});
+    const auto start = Clock::now();
+    for (std::size_t k = 1; k <= repeats; ++k) {
+      dt.remove(dt.insert({q.x, q.y}));
+      if (k % (repeats / 5) == 0) dt.remove(dt.insert({probe.x, probe.y}));
+    }
+    hierarchy_ns = seconds_since(start) * 1e9 / double(2 * repeats);
+    report("pathological", "CGAL Triangulation_hierarchy_2", hierarchy_ns);
+  }
+  struct Variant {
+    const char* name;
+    bool reorganize, revert;
+  };
+  for (const Variant& variant : {Variant{"ours, the paper's DAG + reorganization", true, false},
+                                 Variant{"ours, the paper's DAG, no reorganization", false, false},
+                                 Variant{"ours, DAG reverted (default)", true, true}}) {
+    tin::Options options = ours(tin::LocateMethod::history_dag, false, variant.reorganize);
+    options.revert_dag_on_removal = variant.revert;
+    tin::Triangulation t(options);
+    t.insert_batch(base);
     std::string depths;
     const auto start = Clock::now();
-    std::uint64_t deepest = 0;
     for (std::size_t k = 1; k <= repeats; ++k) {
-      t.remove(t.insert({0.5, 0.5}).vertex);
+      t.remove(t.insert(q).vertex);
       if (k % (repeats / 5) == 0) {
         const std::uint64_t before = t.statistics().point_moves;
-        const tin::VertexId probe = t.insert({0.5000001, 0.5000001}).vertex;
+        const tin::VertexId probed = t.insert(probe).vertex;
         const std::uint64_t depth = t.statistics().point_moves - before;
-        t.remove(probe);
-        deepest = std::max(deepest, depth);
+        t.remove(probed);
         if (!depths.empty()) depths += ' ';
         depths += std::to_string(depth);
       }
     }
     const double ns = seconds_since(start) * 1e9 / double(2 * repeats);
-    report("pathological", reorganize ? "ours with reorganization" : "ours without reorganization", ns,
-           "probe depth after each fifth: " + depths);
+    char ratio[64];
+    std::snprintf(ratio, sizeof ratio, "hierarchy/ours = %.2f; ", hierarchy_ns / ns);
+    report("pathological", variant.name, ns, ratio + ("probe depth after each fifth: " + depths));
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, deletion_only = false;
+  bool quick = false, deletion_only = false, pathological_only = false;
   std::string json = "bench-dynamic.json";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--deletion") deletion_only = true;
+    else if (arg == "--pathological") pathological_only = true;
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
     else if (arg == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--write-steady-script" && i + 1 < argc) {
       write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]);
       return 0;
     } else {
-      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
+      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
     }
   }
   for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
-    if (quick && n > 100000) break;
+    if ((quick && n > 100000) || pathological_only) break;
     deletion(uniform_points(n, 1), "uniform");
     deletion(grid_points(n == 100000 ? 316 : 1000), "grid");
   }
   if (!deletion_only) {
-    steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000);
+    if (!pathological_only) steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000);
     pathological(quick ? 1000 : 10000, quick ? 5000 : 20000);
   }
   std::ofstream out(json);

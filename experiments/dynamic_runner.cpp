@@ -39,7 +39,8 @@ Options dynamic_options(std::uint64_t seed, bool reorganize) {
           .seed = seed,
           .record_changes = false,
           .max_versions = 0,
-          .reorganize = reorganize};
+          .reorganize = reorganize,
+          .revert_dag_on_removal = false};  // The paper's DAG: a deletion adds history.
 }
 
 // The random streams of the requests, kept apart from the points' seeds.
@@ -266,19 +267,33 @@ SteadyStateRun run_steady_state(std::uint64_t active_points, std::uint64_t reque
   run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   run.reorganizations = s.reorganizations;
   run.valid = tin.validate().ok;
+  run.valid = tin.validate().ok;
   return run;
 }
 
 // --- The pathological sequence -------------------------------------------------------
 
+std::string pathological_title(const PathologicalRun& run) {
+  if (run.revert_dag) return "DAG reverted";
+  return run.reorganize ? "with reorganization" : "without reorganization";
+}
+
+std::string pathological_key(const PathologicalRun& run) {
+  if (run.revert_dag) return "revert";
+  return run.reorganize ? "reorganize" : "no_reorganize";
+}
+
 PathologicalRun run_pathological(std::uint64_t base_points, std::uint64_t repetitions, std::uint64_t seed,
-                                 bool reorganize) {
+                                 bool reorganize, bool revert_dag) {
   PathologicalRun run;
   run.reorganize = reorganize;
+  run.revert_dag = revert_dag;
   run.base_points = base_points;
   run.repetitions = repetitions;
   const std::vector<Point2> base = generate_points(PaperWorkload::uniform, base_points, seed);
-  Triangulation tin(dynamic_options(seed, reorganize));
+  Options options = dynamic_options(seed, reorganize);
+  options.revert_dag_on_removal = revert_dag;
+  Triangulation tin(options);
   const Statistics& s = tin.statistics();
   for (const Point2& p : base) tin.insert(p);
   // q: a uniform point of another stream that is not a base point.
@@ -316,6 +331,7 @@ PathologicalRun run_pathological(std::uint64_t base_points, std::uint64_t repeti
   }
   run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   run.reorganizations = s.reorganizations;
+  run.valid = tin.validate().ok;
 
   std::vector<double> repetition, since_reorganization, moves;
   double total = 0.0;

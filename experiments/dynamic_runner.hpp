@@ -137,10 +137,14 @@ SteadyStateRun run_steady_state(std::uint64_t active_points, std::uint64_t reque
 //
 // n uniform base points, then one more point q (a uniform point of another
 // seed) inserted and deleted N times. Every change those requests make to the
-// DAG covers q, so each location of q descends through all of them.
+// DAG covers q, so each location of q descends through all of them: the
+// paper's way. With `revert_dag` (this project's default, beyond the paper:
+// Options::revert_dag_on_removal) each deletion of q puts the DAG back as it
+// was before q's insertion, so every insertion of q descends as deep as the first.
 
 struct PathologicalRun {
   bool reorganize = true;
+  bool revert_dag = false;
   std::uint64_t base_points = 0;
   std::uint64_t repetitions = 0;
   double seconds = 0.0;
@@ -156,9 +160,15 @@ struct PathologicalRun {
   std::uint64_t max_moves = 0;
   double mean_moves = 0.0;
   std::uint64_t base_moves = 0;  // q's first insertion, into the base set's own DAG.
+  bool valid = false;            // validate() after the last request.
 };
 
 PathologicalRun run_pathological(std::uint64_t base_points, std::uint64_t repetitions, std::uint64_t seed,
-                                 bool reorganize);
+                                 bool reorganize, bool revert_dag = false);
+
+// "with reorganization", "without reorganization", "DAG reverted" (titles),
+// and "reorganize", "no_reorganize", "revert" (file names, JSON).
+std::string pathological_title(const PathologicalRun& run);
+std::string pathological_key(const PathologicalRun& run);
 
 }  // namespace tin::cli::experiments

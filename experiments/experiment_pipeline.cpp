@@ -62,13 +62,16 @@ ExperimentResults run_experiments(const ExperimentPlan& plan, const ProgressRepo
                " requests: " +
                std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) + " s");
   }
-  for (bool reorganize : {true, false}) {
-    results.pathological.push_back(
-        run_pathological(plan.pathological_points, plan.pathological_repetitions, plan.steady_state_seed, reorganize));
+  // The paper's DAG with and without reorganization, then this project's
+  // default, which reverts the DAG on each deletion of the inserted point.
+  for (const auto& [reorganize, revert] : {std::pair{true, false}, std::pair{false, false}, std::pair{true, true}}) {
+    results.pathological.push_back(run_pathological(plan.pathological_points, plan.pathological_repetitions,
+                                                    plan.steady_state_seed, reorganize, revert));
     if (progress)
-      progress(std::string("pathological sequence ") + (reorganize ? "with" : "without") + " reorganization, n=" +
-               std::to_string(plan.pathological_points) + ", N=" + std::to_string(plan.pathological_repetitions) +
-               ": " + std::to_string(results.pathological.back().seconds) + " s");
+      progress("pathological sequence " + pathological_title(results.pathological.back()) +
+               ", n=" + std::to_string(plan.pathological_points) + ", N=" +
+               std::to_string(plan.pathological_repetitions) + ": " +
+               std::to_string(results.pathological.back().seconds) + " s");
   }
   results.elapsed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return results;

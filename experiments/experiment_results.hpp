@@ -50,7 +50,7 @@ struct ExperimentResults {
   std::vector<WorkloadResults> workloads;  // In kPaperWorkloads order.
   std::vector<DeletionResults> deletion;   // uniform, then gaussian.
   std::vector<SteadyStateRun> steady_state;   // With reorganization, then without.
-  std::vector<PathologicalRun> pathological;  // With reorganization, then without.
+  std::vector<PathologicalRun> pathological;  // With reorganization, without, then the DAG reverted.
   std::vector<UnmeasuredExperiment> unmeasured;
   FigureOutcome figures;
 

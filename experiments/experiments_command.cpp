@@ -20,7 +20,8 @@ const char* const kExperimentsUsage =
     "  reruns the insertion experiments of Kao-Mount-Saalfeld, Section 5 (uniform,\n"
     "  gaussian, sorted and partially random data; history DAG and bucketing), adds\n"
     "  deletion, the insert/delete steady state with and without reorganization and\n"
-    "  Section 3's pathological sequence (not measured in the paper), and writes\n"
+    "  Section 3's pathological sequence (not measured in the paper; also with the\n"
+    "  DAG reverted on each deletion, this project's default), and writes\n"
     "  DIR/report.md, DIR/experiments.json and PNG figures (needs gnuplot)\n"
     "  --out DIR    output directory, created if missing\n"
     "  --quick      the paper's sizes only (n <= 6400), 3 seeds, steady state at\n"
@@ -92,7 +93,7 @@ void print_summary(const experiments::ExperimentResults& results) {
   }
   for (const PathologicalRun& run : results.pathological)
     std::printf("pathological %-24s n=%llu, N=%llu: moves of q first %llu, max %llu, mean %.0f\n",
-                run.reorganize ? "with reorganization" : "without reorganization",
+                pathological_title(run).c_str(),
                 static_cast<unsigned long long>(run.base_points), static_cast<unsigned long long>(run.repetitions),
                 static_cast<unsigned long long>(run.base_moves), static_cast<unsigned long long>(run.max_moves),
                 run.mean_moves);

@@ -251,7 +251,9 @@ void write_pathological(JsonWriter& json, const ExperimentResults& results) {
   json.key("runs").begin_array();
   for (const PathologicalRun& run : results.pathological) {
     json.begin_object();
-    json.field("reorganize", run.reorganize).field("n", run.base_points).field("repetitions", run.repetitions);
+    json.field("variant", pathological_key(run)).field("reorganize", run.reorganize);
+    json.field("revert_dag", run.revert_dag).field("valid", run.valid);
+    json.field("n", run.base_points).field("repetitions", run.repetitions);
     json.field("seconds", run.seconds).field("reorganizations", run.reorganizations);
     json.field("first_moves", run.base_moves).field("max_moves", run.max_moves).field("mean_moves", run.mean_moves);
     json.field("swaps_min", run.swaps_min).field("swaps_max", run.swaps_max);

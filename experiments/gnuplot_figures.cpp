@@ -163,9 +163,7 @@ std::string deletion_data_name(const DeletionSeries& series) {
 }
 std::string variant_suffix(bool reorganize) { return reorganize ? "reorganize" : "no_reorganize"; }
 std::string steady_data_name(const SteadyStateRun& run) { return "steady_state_" + variant_suffix(run.reorganize) + ".dat"; }
-std::string pathological_data_name(const PathologicalRun& run) {
-  return "pathological_" + variant_suffix(run.reorganize) + ".dat";
-}
+std::string pathological_data_name(const PathologicalRun& run) { return "pathological_" + pathological_key(run) + ".dat"; }
 
 void write_deletion_data(std::ostream& out, const DeletionSeries& series) {
   out << "# " << workload_key(series.workload) << ", deletion of every point in random order, written by tin experiments\n"
@@ -199,7 +197,7 @@ void write_steady_data(std::ostream& out, const SteadyStateRun& run) {
 }
 
 void write_pathological_data(std::ostream& out, const PathologicalRun& run) {
-  out << "# pathological sequence " << (run.reorganize ? "with" : "without") << " reorganization, n = "
+  out << "# pathological sequence " << pathological_title(run) << ", n = "
       << run.base_points << ", N = " << run.repetitions << ", written by tin experiments\n"
       << "# 1 repetition  2 moves of q's insertion  3 requests since the last reorganization  4 DAG nodes\n";
   for (std::size_t i = 0; i < run.moves.size(); ++i)
@@ -273,8 +271,9 @@ Figure steady_figure(const ExperimentResults& results, bool moves) {
 
 Figure pathological_figure(const ExperimentResults& results) {
   const PathologicalRun* first = results.pathological.empty() ? nullptr : &results.pathological.front();
-  const char* colours[] = {"#1b9e77", "#d95f02"};
-  // Top: both runs; bottom: the run with reorganization alone, its sawtooth at its own scale.
+  const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3"};
+  // Top: every run; bottom: the runs with reorganization alone (the paper's
+  // sawtooth and the reverted DAG's flat line) on a log scale.
   std::ostringstream gp;
   gp << "set multiplot layout 2,1 title 'Section 3 pathological sequence: one point inserted and deleted N times (n = "
      << (first ? first->base_points : 0) << ")'\nunset title\n"
@@ -283,15 +282,20 @@ Figure pathological_figure(const ExperimentResults& results) {
   for (std::size_t i = 0; i < results.pathological.size(); ++i) {
     const PathologicalRun& run = results.pathological[i];
     gp << (i ? ", \\\n     " : "") << "'" << pathological_data_name(run) << "' using 1:2 with lines lw 2 lc rgb '"
-       << colours[i % 2] << "' title '" << variant_title(run.reorganize) << "'";
+       << colours[i % 3] << "' title '" << pathological_title(run) << "'";
   }
   gp << "\n";
+  bool first_zoomed = true;
   for (std::size_t i = 0; i < results.pathological.size(); ++i) {
     const PathologicalRun& run = results.pathological[i];
     if (!run.reorganize) continue;
-    gp << "plot '" << pathological_data_name(run) << "' using 1:2 with lines lw 2 lc rgb '" << colours[i % 2]
-       << "' title '" << variant_title(run.reorganize) << " (zoom)'\n";
+    // Log scale: the sawtooth reaches about 2n, the reverted DAG stays near log n.
+    gp << (first_zoomed ? "set logscale y\nset yrange [1:*]\nplot " : ", \\\n     ") << "'" << pathological_data_name(run)
+       << "' using 1:2 with lines lw 2 lc rgb '" << colours[i % 3] << "' title '" << pathological_title(run)
+       << " (log scale)'";
+    first_zoomed = false;
   }
+  if (!first_zoomed) gp << "\n";
   gp << "unset multiplot\n";
   return {"fig10_pathological_moves.png", gp.str()};
 }

@@ -429,7 +429,7 @@ const SteadyStateRun* steady_run(const ExperimentResults& results, bool reorgani
 
 const PathologicalRun* pathological_run(const ExperimentResults& results, bool reorganize) {
   for (const PathologicalRun& run : results.pathological)
-    if (run.reorganize == reorganize) return &run;
+    if (run.reorganize == reorganize && !run.revert_dag) return &run;
   return nullptr;
 }
 
@@ -612,7 +612,8 @@ void write_pathological(std::ostream& out, const ExperimentResults& results) {
       << "| run | reorganizations | moves of q: first, mean, max | moves against repetition | moves against "
          "requests since reorganization (R²) | swaps of q | seconds |\n|---|---:|---:|---:|---:|---:|---:|\n";
   for (const PathologicalRun& run : results.pathological) {
-    out << "| " << variant(run.reorganize) << " | " << run.reorganizations << " | " << run.base_moves << ", "
+    out << "| " << (run.revert_dag ? std::string("DAG reverted (this project's default)") : variant(run.reorganize))
+        << " | " << run.reorganizations << " | " << run.base_moves << ", "
         << fixed(run.mean_moves, 1) << ", " << run.max_moves << " | " << fit_text(run.moves_by_repetition, "i", 3, 1)
         << " | " << fit_text(run.moves_by_requests_since_reorganization, "r", 3, 1) << " ("
         << fixed(run.moves_by_requests_since_reorganization.r_squared, 4) << ") | " << run.swaps_min
@@ -644,6 +645,18 @@ void write_pathological(std::ostream& out, const ExperimentResults& results) {
            "O(log) of the history. Here the requests are as far from random as they can be, and the rule "
            "t − t0 > n(t) only limits the history to n(t) requests, all of which a search for q meets. The "
            "amortized cost per request is then Θ(n) (the mean above), not O(log n).\n\n";
+  }
+  for (const PathologicalRun& run : results.pathological) {
+    if (!run.revert_dag) continue;
+    out << "Beyond the paper, this project's default (`Options::revert_dag_on_removal`) takes back the DAG "
+           "when a deletion removes the point that the previous request inserted: the TIN is then the one from "
+           "before that insertion (it is unique), so the nodes both requests made are dropped and the old leaves "
+           "restored instead of adding history. Every insertion of q then descends through the base DAG alone: "
+        << run.base_moves << " levels the first time, mean " << fixed(run.mean_moves, 1) << ", max "
+        << run.max_moves << " (a reorganization builds a new random DAG, so the figure may change at each of the "
+        << run.reorganizations << " rebuilds), against " << fixed(with ? with->mean_moves : 0.0, 0)
+        << " on average with the paper's DAG: O(log n) per request. Validated after the last request: "
+        << (run.valid ? "yes" : "NO") << ".\n\n";
   }
 }
 

@@ -3,6 +3,7 @@ tin_add_test(test_frame_predicates SOURCES test_frame_predicates.cpp LIBS tin_co
 tin_add_test(test_triangulation SOURCES test_triangulation.cpp LIBS tin_core CGAL)
 tin_add_test(test_triangulation_cgal SOURCES test_triangulation_cgal.cpp LIBS tin_core CGAL)
 tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)
+tin_add_test(test_dag_revert SOURCES test_dag_revert.cpp LIBS tin_core)
 # The editing layer over the core (keyed edits, mirror, sync, edit scripts).
 tin_add_test(test_editing SOURCES test_editing.cpp LIBS tin_editing)
 tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_core)

@@ -245,6 +245,7 @@ TEST(Versions, RestoreGivesExactlyEachEarlierVersion) {
 TEST(Versions, HistoryIsBoundedAndUndoSurvivesReorganization) {
   Options options;
   options.max_versions = 50;
+  options.revert_dag_on_removal = false;  // The paper's DAG, which this sequence makes reorganize.
   Triangulation t(options);
   const auto points = testing::uniform_points(100, 4);
   t.insert_batch(points);
@@ -269,12 +270,15 @@ TEST(Reorganization, BoundsTheDagUnderRepeatedInsertDelete) {
   // and again next to a probe point. Without reorganization every request
   // deepens the probe's path; with it the history is rebuilt once the
   // requests outnumber the live points, so the depth stays bounded by the
-  // size of the set instead of growing with the number of requests.
+  // size of the set instead of growing with the number of requests. (The
+  // paper's DAG: the revert, tested in test_dag_revert, would keep the depth
+  // flat either way.)
   constexpr int kBase = 200, kRequests = 3000;
   auto deepest_probe = [&](bool reorganize) {
     Options options;
     options.reorganize = reorganize;
     options.max_versions = 0;
+    options.revert_dag_on_removal = false;
     Triangulation t(options);
     t.insert_batch(testing::uniform_points(kBase, 6));
     std::uint64_t depth = 0;

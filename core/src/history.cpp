@@ -120,6 +120,7 @@ void Triangulation::reorganize() {
   }
   fresh.dag_->adopt(ours, slot_of, triangles_.size());
   dag_ = std::move(fresh.dag_);
+  revertible_insertion_ = VertexId::none();  // The new DAG holds no checkpoint.
   stats_.dag_nodes = dag_->size();
   requests_at_reorganization_ = requests_;
   ++stats_.reorganizations;

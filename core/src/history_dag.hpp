@@ -6,6 +6,9 @@
 // the paper's "point moves". The graph is separate from the live mesh, so mesh
 // slots can be reused.
 //
+// A leaf keeps its triangle's corners as well as its slot: revert() finds a
+// triangle's slot again by them (see begin_checkpoint()).
+//
 // Every replacement made by insertion is a fan around the new point p: the
 // children of a split are the wedges between the rays from p to the old
 // corners, the two children of a swap or an edge split lie on either side of
@@ -30,7 +33,7 @@ class HistoryDag {
 
   // How a node's children divide its triangle.
   enum class Split : std::uint8_t {
-    leaf,       // A live triangle; `next[0]` holds its mesh slot.
+    leaf,       // A live triangle: `corners`, and `next[0]` holds its mesh slot.
     three_fan,  // Triangle (a, b, c) = corners, split at p into (p, a, b), (p, b, c), (p, c, a).
     two_fan,    // Children (p, x, y) and (p, y, z): right and left of the ray p->y; y = corners[0].
     one,        // A single child covering the node (the merge that ends a deletion).
@@ -43,20 +46,28 @@ class HistoryDag {
     Split split = Split::leaf;
   };
 
-  // A new live triangle in mesh slot t becomes a leaf.
-  void add_leaf(TriangleId t) {
+  // A new live triangle with `corners` in mesh slot t becomes a leaf.
+  void add_leaf(TriangleId t, const std::array<VertexId, 3>& corners) {
     if (node_of_slot_.size() <= t.value()) node_of_slot_.resize(t.value() + 1 + node_of_slot_.size() / 2, kNoNode);
     node_of_slot_[t.value()] = static_cast<NodeId>(nodes_.size());
-    nodes_.push_back(Node{{}, {t.value(), kNoNode, kNoNode}, VertexId::none(), Split::leaf});
+    nodes_.push_back(Node{corners, {t.value(), kNoNode, kNoNode}, VertexId::none(), Split::leaf});
   }
 
   // The leaf of the triangle now in mesh slot t.
   NodeId leaf_of(TriangleId t) const { return node_of_slot_[t.value()]; }
+  const Node& node(NodeId id) const { return nodes_[id]; }
+
+  // The triangle of slot t had corner `from` renamed to `to` in place.
+  void rename_leaf_corner(TriangleId t, VertexId from, VertexId to) {
+    for (VertexId& corner : nodes_[leaf_of(t)].corners)
+      if (corner == from) corner = to;
+  }
 
   // Triangle (a, b, c) of node `parent` was split at p into the leaves of the
   // slots (p, a, b), (p, b, c), (p, c, a).
   void split_three(NodeId parent, VertexId p, const std::array<VertexId, 3>& abc,
                    const std::array<TriangleId, 3>& children) {
+    save(parent);
     Node& node = nodes_[parent];
     node.corners = abc;
     node.apex = p;
@@ -67,6 +78,7 @@ class HistoryDag {
   // Node `parent` was replaced by the leaves of slots `right` = (p, x, y) and
   // `left` = (p, y, z).
   void split_two(NodeId parent, VertexId p, VertexId y, TriangleId right, TriangleId left) {
+    save(parent);
     Node& node = nodes_[parent];
     node.corners = {y, VertexId::none(), VertexId::none()};
     node.apex = p;
@@ -77,6 +89,7 @@ class HistoryDag {
   // Node `parent` lies inside the one new leaf of slot `child` (Section 3:
   // the triangles a deletion merges point to the triangle that replaces them).
   void merge_into(NodeId parent, TriangleId child) {
+    save(parent);
     Node& node = nodes_[parent];
     node.split = Split::one;
     node.next = {node_of_slot_[child.value()], kNoNode, kNoNode};
@@ -90,6 +103,8 @@ class HistoryDag {
     node_of_slot_.assign(our_slots, kNoNode);
     for (NodeId id = 0; id < nodes_.size(); ++id) {
       Node& node = nodes_[id];
+      for (VertexId& corner : node.corners)
+        if (!corner.is_none()) corner = vertex_of(corner);
       if (node.split == Split::leaf) {
         if (slot_of[node.next[0]] == kNoNode) continue;  // A dead leaf cannot occur: every leaf is live.
         node.next[0] = slot_of[node.next[0]];
@@ -97,9 +112,40 @@ class HistoryDag {
         continue;
       }
       node.apex = vertex_of(node.apex);
-      for (VertexId& corner : node.corners)
-        if (!corner.is_none()) corner = vertex_of(corner);
     }
+  }
+
+  // --- Taking back an insertion ------------------------------------------------
+  // Inserting p and removing it again gives back the same TIN (it is unique
+  // under the perturbation), but the paper's removal adds history: the nodes
+  // of both updates stay on the path of every later point located there, so
+  // toggling one point n times makes that path O(n) long. A checkpoint taken
+  // before the insertion lets the removal put the graph back instead: from
+  // begin_checkpoint() on, a node that existed already is saved before its
+  // first change, and revert() restores the saved nodes, forgets every node
+  // made since, and points each restored leaf at the slot that now holds its
+  // triangle (`slot_of(corners)`; the slots may differ from the old ones).
+  void begin_checkpoint() {
+    checkpoint_ = static_cast<NodeId>(nodes_.size());
+    saved_.clear();
+  }
+  void drop_checkpoint() {
+    checkpoint_ = 0;
+    saved_.clear();
+  }
+  bool has_checkpoint() const { return checkpoint_ != 0; }
+  template <class SlotOf>
+  void revert(SlotOf slot_of) {
+    for (std::size_t i = saved_.size(); i-- > 0;) nodes_[saved_[i].id] = saved_[i].node;
+    for (const Saved& saved : saved_) {
+      Node& node = nodes_[saved.id];
+      if (node.split != Split::leaf) continue;  // Only leaves ever change, so not reached.
+      const TriangleId t = slot_of(node.corners);
+      node.next[0] = t.value();
+      node_of_slot_[t.value()] = saved.id;
+    }
+    nodes_.truncate(checkpoint_);
+    drop_checkpoint();
   }
 
   struct Descent {
@@ -125,6 +171,7 @@ class HistoryDag {
     const Node& operator[](std::size_t i) const { return chunks_[i >> kShift][i & kMask]; }
     std::size_t size() const { return size_; }
     std::size_t capacity() const { return chunks_.size() << kShift; }
+    void truncate(std::size_t size) { size_ = size; }  // The chunks stay for the nodes to come.
     void push_back(const Node& node) {
       if ((size_ >> kShift) == chunks_.size()) chunks_.push_back(std::make_unique<Node[]>(std::size_t(1) << kShift));
       (*this)[size_++] = node;
@@ -136,8 +183,18 @@ class HistoryDag {
     std::vector<std::unique_ptr<Node[]>> chunks_;
     std::size_t size_ = 0;
   };
+  void save(NodeId id) {
+    if (id < checkpoint_) saved_.push_back({id, nodes_[id]});
+  }
+
   NodeStore nodes_;
   std::vector<NodeId> node_of_slot_;  // The leaf of each live mesh slot.
+  struct Saved {
+    NodeId id;
+    Node node;
+  };
+  NodeId checkpoint_ = 0;     // Nodes below it are saved before they change; 0: no checkpoint.
+  std::vector<Saved> saved_;
 };
 
 }  // namespace tin

@@ -35,7 +35,7 @@ TriangleId Triangulation::make_triangle(VertexId a, VertexId b, VertexId c) {
     triangle_made_in_update_[t.value()] = update_number_;
     created_in_update_.push_back(t);
   }
-  if (dag_) dag_->add_leaf(t);
+  if (dag_) dag_->add_leaf(t, {a, b, c});
   return t;
 }
 

@@ -158,8 +158,17 @@ int Triangulation::index_of_vertex(TriangleId t, VertexId v) const {
 bool Triangulation::remove(VertexId p) {
   if (!is_live(p)) return false;
   prefetch(&points_[p.value()]);
-  begin_update();
-  remove_vertex(p);
+  // The removal of the vertex that the previous update inserted gives back
+  // the TIN from before it, so the DAG goes back too (HistoryDag::revert).
+  // With p the last vertex the only triangle left has no finite corner to
+  // find it by; that removal adds history as the paper's does.
+  const bool revert_dag = dag_ && p == revertible_insertion_ && live_vertex_count_ > 1;
+  begin_update(/*new_version=*/true, /*keeps_dag_checkpoint=*/revert_dag);
+  remove_vertex(p, /*dag_follows=*/!revert_dag);
+  if (revert_dag) {
+    dag_->revert([&](const std::array<VertexId, 3>& corners) { return slot_of_triangle(corners); });
+    ++stats_.dag_reverts;
+  }
   if (walk_starts_ && !walk_starts_->empty()) {
     // A cell that named p names a neighbour now, which lay next to it.
     const std::size_t cell = walk_starts_->cell_of(points_[p.value()]);
@@ -171,7 +180,12 @@ bool Triangulation::remove(VertexId p) {
         }
   }
   ++stats_.deletions;
-  end_update(1);
+  // Section 4's rule counts requests because each adds history to the DAG;
+  // after a revert neither this removal nor the insertion it takes back is
+  // in the DAG, so both leave the count (the insertion's end_update did not
+  // reorganize, or the checkpoint would be gone: t - t0 >= 1 here).
+  if (revert_dag) --requests_;
+  end_update(revert_dag ? 0 : 1);
   return true;
 }
 
@@ -239,7 +253,15 @@ void Triangulation::gather_star(VertexId p) {
   }
 }
 
-void Triangulation::remove_vertex(VertexId p) {
+TriangleId Triangulation::slot_of_triangle(const std::array<VertexId, 3>& corners) const {
+  const int k = !is_frame(corners[0]) ? 0 : (!is_frame(corners[1]) ? 1 : 2);
+  assert(!is_frame(corners[k]));
+  const auto [t, i] = triangle_with_edge(corners[k], corners[(k + 1) % 3]);
+  assert(!t.is_none() && vertex(t, i) == corners[(k + 2) % 3]);
+  return t;
+}
+
+void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   if (!removal_scratch_) removal_scratch_ = std::make_unique<RemovalScratch>();
   RemovalScratch& scratch = *removal_scratch_;
   // Gamma and the star triangles, counter-clockwise around p.
@@ -259,12 +281,13 @@ void Triangulation::remove_vertex(VertexId p) {
 
   // Outside the DAG any exact way to D_Gamma serves (it is unique under the
   // perturbation, and so is UnSwap's order along it); the DAG keeps the
-  // paper's way, which the experiments measure. Ears need the in-circle test
+  // paper's way, which the experiments measure, unless it is about to be
+  // reverted and so need not see the steps. Ears need the in-circle test
   // with a frame vertex as the fourth point only against a finite circle
   // (where it is always outside), so at most one frame vertex.
   constexpr std::size_t kMaxEarDegree = 10;
   const std::size_t frames = gamma.size() - scratch.finite.size();
-  const bool in_place = !dag_ && options_.removal == RemovalMethod::automatic;
+  const bool in_place = (!dag_ || !dag_follows) && options_.removal == RemovalMethod::automatic;
   if (in_place && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();
     ++stats_.ear_removals;

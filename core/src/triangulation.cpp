@@ -39,6 +39,7 @@ void Triangulation::clear_mesh() {
   if (walk_starts_) walk_starts_->clear();
   steps_on_coarse_walk_starts_ = 0;
   stats_ = {};
+  revertible_insertion_ = VertexId::none();
   last_triangle_ = make_triangle(FramePredicates::frame_vertex(0), FramePredicates::frame_vertex(1),
                                  FramePredicates::frame_vertex(2));
 }
@@ -128,7 +129,9 @@ VertexId Triangulation::add_vertex_slot(Point2 p, double z) {
   return v;
 }
 
-void Triangulation::begin_update(bool new_version) {
+void Triangulation::begin_update(bool new_version, bool keeps_dag_checkpoint) {
+  if (dag_ && !keeps_dag_checkpoint) dag_->drop_checkpoint();
+  revertible_insertion_ = VertexId::none();
   created_in_update_.clear();
   destroyed_in_update_.clear();
   changes_in_update_ = 0;
@@ -163,6 +166,7 @@ void Triangulation::end_update(std::size_t requests, bool new_version) {
 InsertResult Triangulation::insert(Point2 p, double z, std::optional<std::uint64_t> user_id) {
   assert(std::isfinite(p.x) && std::isfinite(p.y));
   begin_update();
+  if (dag_ && options_.revert_dag_on_removal) dag_->begin_checkpoint();
   const VertexId v = add_vertex_slot(p, z);
   Location where;
   if (walk_starts_) {
@@ -185,6 +189,12 @@ InsertResult Triangulation::insert(Point2 p, double z, std::optional<std::uint64
   }
   const InsertResult result = insert_vertex(v, where);
   if (result.inserted && walk_starts_ && !walk_starts_->empty()) walk_starts_->set(walk_starts_->cell_of(p), v);
+  if (dag_ && dag_->has_checkpoint()) {
+    if (result.inserted)
+      revertible_insertion_ = v;
+    else
+      dag_->drop_checkpoint();
+  }
   if (!result.inserted) {
     // Nothing changed: give the handle back.
     points_.pop_back();
@@ -212,6 +222,7 @@ void Triangulation::relabel_vertex(VertexId from, VertexId to) {
     auto& v = triangles_[t.value()].vertices;
     const int k = v[0] == from ? 0 : (v[1] == from ? 1 : 2);
     v[k] = to;
+    if (dag_) dag_->rename_leaf_corner(t, from, to);
     if (watch_slots_) written_slots_.push_back(t);
     t = triangles_[t.value()].neighbours[(k + 1) % 3];  // The next triangle counter-clockwise around the vertex.
   } while (t != start);

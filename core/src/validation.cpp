@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "frame_predicates.hpp"
+#include "history_dag.hpp"
 #include "tin/triangulation.hpp"
 
 namespace tin {
@@ -85,6 +86,26 @@ ValidationReport Triangulation::validate() const {
   // Euler's formula for the frame's triangulation: n + 3 vertices, a hull of 3.
   if (live_triangles != 2 * live_vertices + 1)
     problem(live_triangles, " live triangles, Euler's formula wants ", 2 * live_vertices + 1);
+  // The history DAG ends in the live triangles: each live slot's leaf names
+  // that slot and its triangle (up to rotation).
+  if (dag_)
+    for (std::uint32_t s = 0; s < triangles_.size(); ++s) {
+      const TriangleId t(s);
+      if (!is_live(t)) continue;
+      const HistoryDag::NodeId id = dag_->leaf_of(t);
+      if (id >= dag_->size()) {
+        problem("triangle ", s, " has no leaf in the history DAG");
+        continue;
+      }
+      const HistoryDag::Node& leaf = dag_->node(id);
+      const auto& v = triangles_[s].vertices;
+      const auto& c = leaf.corners;
+      const bool same = (c[0] == v[0] && c[1] == v[1] && c[2] == v[2]) ||
+                        (c[0] == v[1] && c[1] == v[2] && c[2] == v[0]) ||
+                        (c[0] == v[2] && c[1] == v[0] && c[2] == v[1]);
+      if (leaf.split != HistoryDag::Split::leaf || leaf.next[0] != s || !same)
+        problem("triangle ", s, " and its leaf ", id, " in the history DAG disagree");
+    }
   return report;
 }
 

@@ -21,6 +21,7 @@ struct Statistics {
   std::uint64_t ear_removals = 0;       // Deletions whose D_Gamma was found in place by ears
                                         // (RemovalMethod::automatic); the others used a scratch triangulation.
   std::uint64_t reorganizations = 0;    // Rebuilds of the history DAG (Section 4).
+  std::uint64_t dag_reverts = 0;        // Removals that put the DAG back (Options::revert_dag_on_removal).
   std::uint64_t replayed_changes = 0;   // Journal entries replayed by restore().
 };
 

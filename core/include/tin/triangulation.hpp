@@ -81,6 +81,15 @@ struct Options {
   // the live points (Section 4), so that its depth stays O(log n) under long
   // sequences of insertions and deletions. Undo survives it.
   bool reorganize = true;
+  // With the history DAG: removing the vertex that the previous update
+  // inserted puts the DAG back as it was before that insertion (the TIN is
+  // the same again, being unique) instead of adding history, so that
+  // toggling one point (Section 3's pathological sequence, or undoing and
+  // redoing one survey edit) costs O(log n) a request instead of a DAG path
+  // that grows with every toggle. Neither request then counts towards the
+  // reorganization rule: the DAG holds neither. The paper adds history; the
+  // experiments switch this off to measure its way.
+  bool revert_dag_on_removal = true;
   RemovalMethod removal = RemovalMethod::automatic;  // Cost only: the TIN and the swaps are the same.
 };
 
@@ -318,7 +327,8 @@ class Triangulation {
   void merge_triangle(VertexId p);
   void merge_edge(VertexId p, VertexId a, VertexId b);
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
-  void remove_vertex(VertexId p);
+  void remove_vertex(VertexId p, bool dag_follows);  // dag_follows: the DAG sees every step.
+  TriangleId slot_of_triangle(const std::array<VertexId, 3>& corners) const;  // The live slot with those corners.
   void gather_star(VertexId p);           // Gamma, the star triangles and their outer neighbours.
   bool star_delaunay_by_ears(VertexId p); // D_Gamma of removal_scratch_->gamma, in place; false: not found.
   void star_delaunay_of_quad();           // D_Gamma of a star of four finite vertices: one in-circle test.
@@ -333,7 +343,8 @@ class Triangulation {
   void reorganize();
   // An update: begin, change, end. `requests` counts the paper's requests for
   // the reorganization rule; `new_version` is false for restore().
-  void begin_update(bool new_version = true);
+  // `keeps_dag_checkpoint`: the update is the removal that reverts the DAG.
+  void begin_update(bool new_version = true, bool keeps_dag_checkpoint = false);
   void end_update(std::size_t requests, bool new_version = true);
 
   Options options_;
@@ -353,6 +364,9 @@ class Triangulation {
   TriangleId last_triangle_;                   // Start of the next walk.
 
   std::unique_ptr<HistoryDag> dag_;
+  // The vertex the previous update inserted, while the DAG holds a checkpoint
+  // from before that insertion (Options::revert_dag_on_removal).
+  VertexId revertible_insertion_;
   std::unique_ptr<PointBuckets> buckets_;
   std::unique_ptr<WalkStarts> walk_starts_;  // LocateMethod::walk: where online insertions start walking.
   std::uint64_t steps_on_coarse_walk_starts_ = 0;  // Walk steps since the grid became too coarse.
