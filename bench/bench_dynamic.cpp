@@ -2,13 +2,14 @@
 // sequence and restore(), against CGAL's Delaunay_triangulation_2 (plain and
 // with Triangulation_hierarchy_2) on the same sequences in the same run.
 //
-//   tin-bench-dynamic [--quick] [--deletion | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]
+//   tin-bench-dynamic [--quick] [--deletion | --steady | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]
 //
 // 1. deletion: remove 10% of n points (random vertices) from a built TIN, on
 //    uniform points and on an integer grid (cocircular everywhere), at 10^5
 //    and 10^6 (--quick: 10^5 only); --deletion runs this part alone.
 // 2. steady state: n live points, then m operations alternating a removal of
-//    a random live point and the insertion of a new uniform point.
+//    a random live point and the insertion of a new uniform point, with
+//    restore() (4.); --steady runs this part alone.
 // 3. pathological (Section 3): insert and delete the same point N times next
 //    to a probe; the probe's DAG depth with and without reorganization, and
 //    with the DAG reverted (the default), against CGAL's hierarchy;
@@ -314,31 +315,32 @@ void pathological(std::size_t n, std::size_t repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, deletion_only = false, pathological_only = false;
+  bool quick = false, deletion_only = false, pathological_only = false, steady_only = false;
   std::string json = "bench-dynamic.json";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--deletion") deletion_only = true;
     else if (arg == "--pathological") pathological_only = true;
+    else if (arg == "--steady") steady_only = true;
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
     else if (arg == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--write-steady-script" && i + 1 < argc) {
       write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]);
       return 0;
     } else {
-      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
+      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion | --steady | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
     }
   }
   for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
-    if ((quick && n > 100000) || pathological_only) break;
+    if ((quick && n > 100000) || pathological_only || steady_only) break;
     deletion(uniform_points(n, 1), "uniform");
     deletion(grid_points(n == 100000 ? 316 : 1000), "grid");
   }
   if (!deletion_only) {
     if (!pathological_only) steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000);
-    pathological(quick ? 1000 : 10000, quick ? 5000 : 20000);
+    if (!steady_only) pathological(quick ? 1000 : 10000, quick ? 5000 : 20000);
   }
   std::ofstream out(json);
   out << "{\"rows\": [\n";
