@@ -226,6 +226,13 @@ void Triangulation::swap_test(VertexId p) {
     const TriangleId u = triangles_[t.value()].neighbours[0];
     if (u.is_none()) continue;  // An edge of the frame.
     const auto& w = triangles_[u.value()].vertices;
+#if defined(__GNUC__)
+    // Should the edge flip, u's two other neighbours are relinked and then
+    // tested in turn: start loading them (cache misses on a large TIN) while
+    // the in-circle test waits for u's far vertex.
+    for (const TriangleId outer : triangles_[u.value()].neighbours)
+      if (outer != t && !outer.is_none()) __builtin_prefetch(&triangles_[outer.value()]);
+#endif
     if (predicates.in_circle(w[0], w[1], w[2], point_p) == Sign::positive) {
       const auto [first, second] = flip_edge(t, 0);
       ++stats_.edge_swaps;
