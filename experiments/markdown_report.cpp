@@ -653,8 +653,13 @@ void write_pathological(std::ostream& out, const ExperimentResults& results) {
            "before that insertion (it is unique), so the nodes both requests made are dropped and the old leaves "
            "restored instead of adding history. Every insertion of q then descends through the base DAG alone: "
         << run.base_moves << " levels the first time, mean " << fixed(run.mean_moves, 1) << ", max "
-        << run.max_moves << " (a reorganization builds a new random DAG, so the figure may change at each of the "
-        << run.reorganizations << " rebuilds), against " << fixed(with ? with->mean_moves : 0.0, 0)
+        << run.max_moves
+        << (run.reorganizations == 0
+                ? std::string(" (no reorganization: a reverted pair of requests leaves nothing in the DAG, so it "
+                              "does not count towards t − t0)")
+                : " (a reorganization builds a new random DAG, so the figure may change at each of the " +
+                      std::to_string(run.reorganizations) + " rebuilds)")
+        << ", against " << fixed(with ? with->mean_moves : 0.0, 0)
         << " on average with the paper's DAG: O(log n) per request. Validated after the last request: "
         << (run.valid ? "yes" : "NO") << ".\n\n";
   }

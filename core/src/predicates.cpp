@@ -13,6 +13,8 @@
 //     by Sterbenz's lemma) it is already the exact answer.
 //  C. B plus a first-order floating-point correction for the rounding of the
 //     differences, against a tighter bound.
+//  L. (incircle) Exact differences on a small power-of-two lattice: the
+//     determinant in 128-bit integers (see incircle_on_lattice).
 //  D. The exact determinant in expansion arithmetic: for orient2d, B plus
 //     the exact products involving the rounding errors of the differences;
 //     for incircle, recomputed from the coordinates themselves.
@@ -387,6 +389,47 @@ Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Poi
   return sign_of(fast_expansion_sum(ab_terms, cd_terms).sign());
 }
 
+// Stage L, for lattices: when the six differences are exact and are all
+// integers times one power of two 2^k, below 2^30 in those units, the
+// determinant is an integer below 2^124 in units of 2^4k and is computed
+// exactly in 128-bit arithmetic. Integer grids and DEM lattices land here
+// on every exact tie (where stage A cannot decide), and this costs a few
+// multiplications where the expansions of stage B cost about a hundred
+// nanoseconds. Returns false (and leaves `sign`) when the input is not such
+// a lattice.
+bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, const Point2& d, Sign& sign) {
+  const double difference[6] = {a.x - d.x, a.y - d.y, b.x - d.x, b.y - d.y, c.x - d.x, c.y - d.y};
+  const double minuend[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
+  const double subtrahend[6] = {d.x, d.y, d.x, d.y, d.x, d.y};
+  int lowest = 1 << 20, highest = -(1 << 20);
+  for (int i = 0; i < 6; ++i) {
+    if (two_diff_tail(minuend[i], subtrahend[i], difference[i]) != 0.0) return false;  // Rounded.
+    if (difference[i] == 0.0) continue;
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(difference[i]);
+    const int biased_exponent = static_cast<int>((bits >> 52) & 0x7FF);
+    if (biased_exponent == 0) return false;  // Subnormal: leave it to the general stages.
+    const std::uint64_t significand = (bits & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+    const int high = biased_exponent - 1023;  // 2^high <= |difference| < 2^(high + 1).
+    highest = std::max(highest, high);
+    lowest = std::min(lowest, high - 52 + std::countr_zero(significand));
+  }
+  if (highest < lowest) {  // Every difference is zero: four equal points.
+    sign = Sign::zero;
+    return true;
+  }
+  if (highest - lowest > 29 || lowest < -1023 || lowest > 1022) return false;
+  // 2^-lowest, built from its bits (std::ldexp is a library call).
+  const double unit = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - lowest) << 52);
+  std::int64_t m[6];
+  for (int i = 0; i < 6; ++i) m[i] = static_cast<std::int64_t>(difference[i] * unit);  // Exact: a power of two.
+  using Wide128 = __int128;
+  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };    // < 2^61.
+  const auto minor = [&](int p, int q, int r, int t) { return Wide128(m[p]) * m[q] - Wide128(m[r]) * m[t]; };
+  const Wide128 det = lift(0, 1) * minor(2, 5, 4, 3) + lift(2, 3) * minor(4, 1, 0, 5) + lift(4, 5) * minor(0, 3, 2, 1);
+  sign = det > 0 ? Sign::positive : (det < 0 ? Sign::negative : Sign::zero);
+  return true;
+}
+
 Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                        double permanent) {
   const Point2* const points[4] = {&a, &b, &c, &d};
@@ -400,6 +443,9 @@ Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const 
   const double ady = a.y - d.y;
   const double bdy = b.y - d.y;
   const double cdy = c.y - d.y;
+
+  Sign on_lattice = Sign::zero;
+  if (incircle_on_lattice(a, b, c, d, on_lattice)) return on_lattice;
 
   // B: the determinant of the rounded differences, exactly (at most 96
   // components): sum over the cyclic triples of lift * minor.
