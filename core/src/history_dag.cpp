@@ -1,5 +1,7 @@
 #include "history_dag.hpp"
 
+#include "prefetch.hpp"
+
 namespace tin {
 
 HistoryDag::Descent HistoryDag::locate(const FramePredicates& predicates, const Point2& q) const {
@@ -8,13 +10,11 @@ HistoryDag::Descent HistoryDag::locate(const FramePredicates& predicates, const 
   for (;;) {
     const Node& n = nodes_[node];
     if (n.split == Split::leaf) return {TriangleId(n.next[0]), depth};
-#if defined(__GNUC__)
     // The children lie far apart in the node store (made later, by other
     // insertions): start loading them while this level's test runs.
-    __builtin_prefetch(&nodes_[n.next[0]]);
-    if (n.split != Split::one) __builtin_prefetch(&nodes_[n.next[1]]);
-    if (n.split == Split::three_fan) __builtin_prefetch(&nodes_[n.next[2]]);
-#endif
+    detail::prefetch(&nodes_[n.next[0]]);
+    if (n.split != Split::one) detail::prefetch(&nodes_[n.next[1]]);
+    if (n.split == Split::three_fan) detail::prefetch(&nodes_[n.next[2]]);
     if (n.split == Split::one) {
       node = n.next[0];
     } else if (n.split == Split::two_fan) {

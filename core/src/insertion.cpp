@@ -10,6 +10,7 @@
 #include "frame_predicates.hpp"
 #include "history_dag.hpp"
 #include "journal.hpp"
+#include "prefetch.hpp"
 #include "point_buckets.hpp"
 #include "tin/triangulation.hpp"
 
@@ -226,13 +227,11 @@ void Triangulation::swap_test(VertexId p) {
     const TriangleId u = triangles_[t.value()].neighbours[0];
     if (u.is_none()) continue;  // An edge of the frame.
     const auto& w = triangles_[u.value()].vertices;
-#if defined(__GNUC__)
     // Should the edge flip, u's two other neighbours are relinked and then
     // tested in turn: start loading them (cache misses on a large TIN) while
     // the in-circle test waits for u's far vertex.
     for (const TriangleId outer : triangles_[u.value()].neighbours)
-      if (outer != t && !outer.is_none()) __builtin_prefetch(&triangles_[outer.value()]);
-#endif
+      if (outer != t && !outer.is_none()) detail::prefetch(&triangles_[outer.value()]);
     if (predicates.in_circle(w[0], w[1], w[2], point_p) == Sign::positive) {
       const auto [first, second] = flip_edge(t, 0);
       ++stats_.edge_swaps;

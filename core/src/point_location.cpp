@@ -6,6 +6,7 @@
 #include "frame_predicates.hpp"
 #include "history_dag.hpp"
 #include "point_buckets.hpp"
+#include "prefetch.hpp"
 #include "walk_starts.hpp"
 #include "tin/triangulation.hpp"
 
@@ -48,12 +49,10 @@ Location Triangulation::walk(const Point2& p, TriangleId start, std::uint64_t* m
   for (;;) {
     const auto& v = triangles_[t.value()].vertices;
     const auto& n = triangles_[t.value()].neighbours;
-#if defined(__GNUC__)
     // The next step reads one of these; the last triangle's are relinked
     // when the point is inserted there. Loads in flight during the tests.
     for (int i = 0; i < 3; ++i)
-      if (n[i] != previous && !n[i].is_none()) __builtin_prefetch(&triangles_[n[i].value()]);
-#endif
+      if (n[i] != previous && !n[i].is_none()) detail::prefetch(&triangles_[n[i].value()]);
     TriangleId next = TriangleId::none();
     for (int i = 0; i < 3; ++i) {
       // p is strictly on our side of the edge we came through, and no point

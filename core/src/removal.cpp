@@ -19,24 +19,14 @@
 #include "history_dag.hpp"
 #include "journal.hpp"
 #include "point_buckets.hpp"
+#include "prefetch.hpp"
 #include "removal_scratch.hpp"
 #include "tin/triangulation.hpp"
 #include "walk_starts.hpp"
 
 namespace tin {
-namespace {
 
-// A hint that `address` will be read (or written) soon; nothing where the
-// compiler has no such builtin.
-void prefetch(const void* address) {
-#if defined(__GNUC__)
-  __builtin_prefetch(address);
-#else
-  (void)address;
-#endif
-}
-
-}  // namespace
+using detail::prefetch;
 
 // The triangle whose counter-clockwise boundary runs from a to b, and the
 // index of its third vertex.
