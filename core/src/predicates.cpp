@@ -397,8 +397,9 @@ Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Poi
 // multiplications where the expansions of stage B cost about a hundred
 // nanoseconds. Returns false (and leaves `sign`) when the input is not such
 // a lattice.
-bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, const Point2& d, Sign& sign) {
-  const double difference[6] = {a.x - d.x, a.y - d.y, b.x - d.x, b.y - d.y, c.x - d.x, c.y - d.y};
+// `difference` holds adx, ady, bdx, bdy, cdx, cdy as the caller rounded them.
+bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                         const double (&difference)[6], Sign& sign) {
   const double minuend[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
   const double subtrahend[6] = {d.x, d.y, d.x, d.y, d.x, d.y};
   int lowest = 1 << 20, highest = -(1 << 20);
@@ -445,7 +446,7 @@ Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const 
   const double cdy = c.y - d.y;
 
   Sign on_lattice = Sign::zero;
-  if (incircle_on_lattice(a, b, c, d, on_lattice)) return on_lattice;
+  if (incircle_on_lattice(a, b, c, d, {adx, ady, bdx, bdy, cdx, cdy}, on_lattice)) return on_lattice;
 
   // B: the determinant of the rounded differences, exactly (at most 96
   // components): sum over the cyclic triples of lift * minor.
