@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <ctime>
 #include <fstream>
 #include <memory>
@@ -239,7 +240,15 @@ void steady_state(std::size_t n, std::size_t m) {
 // (the n base points; replay names them by line number) and DIR/steady.txt
 // (m edits alternating `remove` and `add`), coordinates in the shortest form
 // that reads back exactly.
-void write_steady_script(std::size_t n, std::size_t m, const std::string& directory) {
+// Returns false, with a message, when DIR cannot be made or written.
+bool write_steady_script(std::size_t n, std::size_t m, const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) {
+    std::fprintf(stderr, "tin-bench-dynamic: %s: cannot create directory: %s\n", directory.c_str(),
+                 error.message().c_str());
+    return false;
+  }
   const auto base = uniform_points(n, 3);
   const auto arrivals = uniform_points(m / 2, 4);
   std::mt19937_64 choose(5);
@@ -258,7 +267,14 @@ void write_steady_script(std::size_t n, std::size_t m, const std::string& direct
     std::snprintf(line, sizeof line, "add %s %.17g %.17g 0\n", live[i].c_str(), arrivals[k].x, arrivals[k].y);
     script << line;
   }
+  points.close();
+  script.close();
+  if (!points || !script) {
+    std::fprintf(stderr, "tin-bench-dynamic: %s: cannot write base.xyz and steady.txt\n", directory.c_str());
+    return false;
+  }
   std::printf("wrote %s/base.xyz and %s/steady.txt\n", directory.c_str(), directory.c_str());
+  return true;
 }
 
 // 3. The pathological sequence: one point inserted and deleted N times,
@@ -326,8 +342,7 @@ int main(int argc, char** argv) {
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
     else if (arg == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--write-steady-script" && i + 1 < argc) {
-      write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]);
-      return 0;
+      return write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]) ? 0 : 1;
     } else {
       std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion | --steady | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
