@@ -10,3 +10,4 @@ tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_co
 tin_add_test(test_walk_starts SOURCES test_walk_starts.cpp LIBS tin_core)
 tin_add_test(test_stored_slots SOURCES test_stored_slots.cpp LIBS tin_core)
 tin_add_test(test_batch_taken_over SOURCES test_batch_taken_over.cpp LIBS tin_core)
+tin_add_test(test_batch_in_halves SOURCES test_batch_in_halves.cpp LIBS tin_core)

@@ -1,6 +1,7 @@
 #include "spatial_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <numeric>
@@ -19,20 +20,50 @@ std::uint64_t bounded(std::mt19937_64& random, std::uint64_t bound) {
 
 constexpr int kCurveOrder = 14;  // 16384 x 16384 cells: ample for 10^7 points.
 
+// The Hilbert curve's digits, two levels at a time. At each level the
+// remaining lower bits are seen through a transform of the cell: the two
+// coordinates swapped or not, and both complemented or not (they commute), 4
+// states. One level: with (x', y') the transformed bits, the digit is
+// (3x') ^ y', and when y' is 0 the transform gains a swap, and a complement
+// when x' is 1 (the quadrant is reflected so the curve stays continuous).
+// Table lookups instead of those branches: they are taken at random, and
+// their mispredictions cost more than the rest of the sort.
+struct HilbertStep {
+  std::uint8_t digits;  // Two levels: 4 bits.
+  std::uint8_t state;
+};
+
+constexpr std::array<HilbertStep, 4 * 16> hilbert_steps() {
+  std::array<HilbertStep, 4 * 16> table{};
+  for (unsigned state = 0; state < 4; ++state)
+    for (unsigned cell = 0; cell < 16; ++cell) {
+      // cell: x's two bits (high level first) in bits 3 and 1, y's in bits 2 and 0.
+      unsigned s = state & 1u, c = state >> 1, digits = 0;
+      for (int level = 1; level >= 0; --level) {
+        const unsigned bx = (cell >> (2 * level + 1)) & 1u, by = (cell >> (2 * level)) & 1u;
+        unsigned x = s ? by : bx, y = s ? bx : by;
+        x ^= c, y ^= c;
+        digits = (digits << 2) | ((3 * x) ^ y);
+        if (y == 0) c ^= x, s ^= 1u;
+      }
+      table[state * 16 + cell] = {static_cast<std::uint8_t>(digits), static_cast<std::uint8_t>(s | c << 1)};
+    }
+  return table;
+}
+
+constexpr std::array<HilbertStep, 4 * 16> kHilbertSteps = hilbert_steps();
+
 // Distance of cell (x, y) along the Hilbert curve of order kCurveOrder.
 std::uint32_t hilbert_index(std::uint32_t x, std::uint32_t y) {
+  static_assert(kCurveOrder % 2 == 0);
   std::uint32_t d = 0;
-  for (std::uint32_t s = 1u << (kCurveOrder - 1); s > 0; s >>= 1) {
-    const std::uint32_t rx = (x & s) ? 1 : 0;
-    const std::uint32_t ry = (y & s) ? 1 : 0;
-    d += s * s * ((3 * rx) ^ ry);
-    if (ry == 0) {  // Reflect and swap the quadrant so the curve stays continuous.
-      if (rx == 1) {
-        x = ~x;
-        y = ~y;
-      }
-      std::swap(x, y);
-    }
+  unsigned state = 0;
+  for (int level = kCurveOrder - 2; level >= 0; level -= 2) {
+    const unsigned cell = ((x >> level & 2u) << 2) | ((y >> level & 2u) << 1) | ((x >> level & 1u) << 1) |
+                          (y >> level & 1u);
+    const HilbertStep step = kHilbertSteps[state * 16 + cell];
+    d = (d << 4) | step.digits;
+    state = step.state;
   }
   return d;
 }
@@ -46,12 +77,17 @@ std::vector<std::uint32_t> random_order(std::size_t n, std::mt19937_64& random) 
   return order;
 }
 
-std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::mt19937_64& random) {
-  const std::size_t n = points.size();
+namespace {
+
+// BRIO of `count` points, point k being point_of(k): the permutation of 0 .. count - 1.
+template <class PointOf>
+std::vector<std::uint32_t> brio_of(std::size_t count, PointOf point_of, std::mt19937_64& random) {
+  const std::size_t n = count;
   std::vector<std::uint32_t> order(n);
   if (n == 0) return order;
-  double min_x = points[0].x, max_x = min_x, min_y = points[0].y, max_y = min_y;
-  for (const Point2& p : points) {
+  double min_x = point_of(0).x, max_x = min_x, min_y = point_of(0).y, max_y = min_y;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point2& p = point_of(k);
     min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
     min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
   }
@@ -67,9 +103,10 @@ std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::mt199
   // Sort key: round (5 bits) then curve index (28 bits), above the 31-bit point index.
   std::vector<std::uint64_t> items(n);
   for (std::size_t i = 0; i < n; ++i) {
+    const Point2& p = point_of(i);
     const int level = std::min(last, std::countr_zero(random() | (std::uint64_t(1) << 62)));
     const std::uint64_t round = static_cast<std::uint64_t>(last - level);
-    const std::uint64_t curve = hilbert_index(cell(points[i].x, min_x), cell(points[i].y, min_y));
+    const std::uint64_t curve = hilbert_index(cell(p.x, min_x), cell(p.y, min_y));
     items[i] = (round << 59) | (curve << 31) | i;
   }
   // Least-significant-digit radix sort on the 33 key bits: three stable passes of 11 bits.
@@ -83,6 +120,21 @@ std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::mt199
   }
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(items[i] & 0x7FFFFFFFu);
   return order;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::mt19937_64& random) {
+  return brio_of(points.size(), [&](std::size_t k) -> const Point2& { return points[k]; }, random);
+}
+
+std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::vector<std::uint32_t> subset,
+                                      std::mt19937_64& random) {
+  const std::vector<std::uint32_t> order =
+      brio_of(subset.size(), [&](std::size_t k) -> const Point2& { return points[subset[k]]; }, random);
+  std::vector<std::uint32_t> result(subset.size());
+  for (std::size_t k = 0; k < order.size(); ++k) result[k] = subset[order[k]];
+  return result;
 }
 
 }  // namespace tin

@@ -21,5 +21,8 @@ std::vector<std::uint32_t> random_order(std::size_t n, std::mt19937_64& random);
 // BRIO over the given points: a permutation of their indices. Linear time
 // (one pass for the keys, three counting passes to sort them).
 std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::mt19937_64& random);
+// BRIO over the points of `subset` (indices into `points`): those indices, reordered.
+std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::vector<std::uint32_t> subset,
+                                      std::mt19937_64& random);
 
 }  // namespace tin

@@ -273,7 +273,11 @@ BatchResult Triangulation::insert_batch(std::span<const Point2> points, std::spa
                                         InsertionOrder order, const BatchProgress& progress) {
   assert(z.empty() || z.size() == points.size());
   begin_update();
-  const std::vector<std::uint32_t> sequence = insertion_sequence(points, order);
+  std::size_t left = 0;  // With two halves: the left one's size, its points first.
+  const std::vector<std::uint32_t> sequence = builds_in_halves(order, points.size())
+                                                  ? sequence_in_halves(points, left)
+                                                  : insertion_sequence(points, order);
+  if (left > 0) return insert_in_halves(points, z, sequence, left, {}, progress, {});
   // Handles follow the insertion order, so that points inserted one after the
   // other (neighbours, in the spatial order) are neighbours in memory too.
   const std::uint32_t first = static_cast<std::uint32_t>(points_.size());
@@ -292,7 +296,17 @@ BatchResult Triangulation::insert_batch(std::vector<Point2>&& points, std::vecto
                                         const BatchProgress& progress) {
   assert(z.empty() || z.size() == points.size());
   begin_update();
-  const std::vector<std::uint32_t> sequence = insertion_sequence(points, order);
+  std::size_t left = 0;
+  const std::vector<std::uint32_t> sequence = builds_in_halves(order, points.size())
+                                                  ? sequence_in_halves(points, left)
+                                                  : insertion_sequence(points, order);
+  if (left > 0) {
+    const auto release = [&] {
+      points = {};
+      z = {};
+    };
+    return insert_in_halves(points, z, sequence, left, release, progress, {});
+  }
   // The same slots as the copying overload, made by permuting the caller's
   // arrays into insertion order where they lie.
   if (z.empty()) z.assign(points.size(), 0.0);
@@ -317,9 +331,6 @@ BatchResult Triangulation::insert_batch(std::vector<Point2>&& points, std::vecto
 
 BatchResult Triangulation::insert_slots(std::uint32_t first, std::span<const std::uint32_t> sequence,
                                         const BatchProgress& progress, BatchResult result) {
-  auto input_of = [&](VertexId v) { return sequence[v.value() - first]; };
-  auto in_batch = [&](VertexId v) { return v.value() >= first && v.value() < first + sequence.size(); };
-
   if (buckets_) {
     // Every point of the batch waits in the bucket of the triangle that holds it.
     std::vector<VertexId> waiting(1);
@@ -330,7 +341,19 @@ BatchResult Triangulation::insert_slots(std::uint32_t first, std::span<const std
     }
   }
 
-  result.vertex_of_input.resize(sequence.size());  // Every entry is written below.
+  result = insert_sequence(first, sequence, sequence.size(), progress, std::move(result));
+  if (buckets_) buckets_->clear();
+  end_update(sequence.size() - result.duplicates.size());
+  if (progress) progress(sequence.size(), sequence.size());
+  return result;
+}
+
+BatchResult Triangulation::insert_sequence(std::uint32_t first, std::span<const std::uint32_t> sequence,
+                                           std::size_t input_count, const BatchProgress& progress,
+                                           BatchResult result) {
+  auto input_of = [&](VertexId v) { return sequence[v.value() - first]; };
+  auto in_batch = [&](VertexId v) { return v.value() >= first && v.value() < first + sequence.size(); };
+  result.vertex_of_input.resize(input_count);  // Every entry of this sequence's inputs is written below.
   result.duplicates.clear();
   std::vector<VertexId> duplicate_slots;  // Per duplicate, a slot holding its (x, y).
   for (std::uint32_t k = 0; k < sequence.size(); ++k) {
@@ -358,9 +381,6 @@ BatchResult Triangulation::insert_slots(std::uint32_t first, std::span<const std
     result.vertex_of_input[d.input_index] = d.kept;
     if (in_batch(d.kept)) result.vertex_of_input[input_of(d.kept)] = d.kept;
   }
-  if (buckets_) buckets_->clear();
-  end_update(sequence.size() - result.duplicates.size());
-  if (progress) progress(sequence.size(), sequence.size());
   return result;
 }
 

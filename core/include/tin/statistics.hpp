@@ -23,6 +23,8 @@ struct Statistics {
   std::uint64_t reorganizations = 0;    // Rebuilds of the history DAG (Section 4).
   std::uint64_t dag_reverts = 0;        // Removals that put the DAG back (Options::revert_dag_on_removal).
   std::uint64_t replayed_changes = 0;   // Journal entries replayed by restore().
+  std::uint64_t seam_points = 0;        // Batches built in halves (Options::build_threads): the points
+                                        // of their seams, triangulated again to merge the halves.
 };
 
 }  // namespace tin

@@ -91,6 +91,15 @@ struct Options {
   // experiments switch this off to measure its way.
   bool revert_dag_on_removal = true;
   RemovalMethod removal = RemovalMethod::automatic;  // Cost only: the TIN and the swaps are the same.
+  // Threads a batch may use (0: as many as the hardware has). With two or
+  // more, a batch of at least kMinimumBatchInHalves points into an empty
+  // triangulation that nothing watches (the walk, InsertionOrder spatial or
+  // automatic, no journal, no change recording, no slot watch) is built as
+  // two halves at once and merged along their seam (core/src/batch_in_halves.cpp).
+  // The TIN is the same; the handles differ (each half is in its own
+  // spatial order, the lower one's points first), and so do the triangles'
+  // slots and the corner each slot's record starts with.
+  unsigned build_threads = 1;
 };
 
 // The outcome of inserting one point. When a vertex with the same (x, y)
@@ -258,6 +267,9 @@ class Triangulation {
   ValidationReport validate() const;
 
   static constexpr std::uint32_t kFirstFrameVertex = tin::kFirstFrameVertex;
+  // Below this a batch is built on one thread (Options::build_threads): the
+  // seam's share of the work is too large for two halves to pay.
+  static constexpr std::size_t kMinimumBatchInHalves = std::size_t(1) << 15;
 
   // A triangle slot: its corners counter-clockwise and the neighbours across
   // the edges opposite them, side by side so that one cache line serves both.
@@ -309,6 +321,28 @@ class Triangulation {
   // (vertex_of_input may hold anything of the batch's size).
   BatchResult insert_slots(std::uint32_t first, std::span<const std::uint32_t> sequence,
                            const BatchProgress& progress, BatchResult result);
+  // insert_slots() without its bookkeeping (the buckets, end_update): the
+  // points of slots first, first + 1, ... inserted and their duplicates
+  // resolved. Input indices (the values of `sequence`) are below input_count,
+  // the size of result.vertex_of_input.
+  BatchResult insert_sequence(std::uint32_t first, std::span<const std::uint32_t> sequence,
+                              std::size_t input_count, const BatchProgress& progress, BatchResult result);
+  // Building a batch as two halves (Options::build_threads, core/src/batch_in_halves.cpp).
+  // Whether a batch of `count` points in `order` qualifies.
+  bool builds_in_halves(InsertionOrder order, std::size_t count) const;
+  // The insertion sequence of such a batch: the points below a median first,
+  // `left` of them, then the others, each half in its own spatial order (the
+  // two sorted at once). `left` is 0, and the sequence the usual one, when
+  // no median balances the halves.
+  std::vector<std::uint32_t> sequence_in_halves(std::span<const Point2> points, std::size_t& left);
+  // The batch of that sequence into the empty triangulation (its slots made
+  // here, each half's by its own thread); release_input, when given, is
+  // called once `points` and `z` are read.
+  BatchResult insert_in_halves(std::span<const Point2> points, std::span<const double> z,
+                               std::span<const std::uint32_t> sequence, std::size_t left,
+                               const std::function<void()>& release_input, const BatchProgress& progress,
+                               BatchResult result);
+  friend class BatchInHalves;
   InsertResult insert_vertex(VertexId v, const Location& where);
   Location locate_vertex(VertexId v);
   Location walk(const Point2& p, TriangleId start, std::uint64_t* moves) const;

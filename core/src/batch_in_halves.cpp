@@ -1,0 +1,408 @@
+// A batch into an empty triangulation built as two halves at once, on two
+// threads, then merged along their seam (Options::build_threads).
+//
+// The points are split at a lexicographic median m of (x, y): L below it, R
+// the rest, so equal points stay together and every x of L is at most every
+// x of R. D(L), D(R) and the final D(P) all include the three frame vertices.
+// A triangle of D(L) whose circle holds no point of R is in D(P), and
+// likewise for R; call those kept. Which are kept is decided conservatively:
+// only a finite triangle whose circumcircle lies certainly and strictly on
+// its own side of the seam (a floating-point test with a wide margin) is
+// kept; every other one, and every frame triangle, is marked. Marking a
+// triangle that D(P) has costs work, never correctness:
+// - Let S be the finite vertices of the marked triangles of both halves. A
+//   triangle of D(P) that is not kept has all its finite corners in S: one
+//   with corners in L alone is a triangle of D(L) (its circle is empty of P,
+//   so of L), hence marked; and a corner a in L of a triangle with corners
+//   in both halves has a marked triangle, for if all of a's triangles in
+//   D(L) were kept they would all be in D(P), closing a's star there without
+//   a corner in R. The same holds with L and R exchanged.
+// - So those triangles are triangles of D(S) too (D is unique under the
+//   perturbation, and their circles are empty of P, so of S), and they cover
+//   exactly what the kept triangles leave. Built in a scratch triangulation,
+//   D(S) gives them by a flood from each edge between a kept triangle and a
+//   marked one, stopped at every such edge.
+// For spread-out points S is the few points along the seam and the hull
+// (O(sqrt n) for uniform ones), and the merge costs little beside the halves.
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include "frame_predicates.hpp"
+#include "spatial_order.hpp"
+#include "journal.hpp"
+#include "walk_starts.hpp"
+#include "tin/triangulation.hpp"
+
+namespace tin {
+
+namespace {
+
+// Whether the circumcircle of the counter-clockwise finite triangle (a, b, c)
+// lies certainly and strictly left of the vertical line x = line (or right of
+// it, with keep_left false). Floating point with margins of about a million
+// times its rounding: the differences and products err by a few units in the
+// last place of their magnitudes, and the determinant d, accepted only when
+// it exceeds a millionth of its terms' magnitude, by less than 1e-9 of itself.
+// A nearly collinear (or overflowing, or underflowing) triangle answers
+// false, which only sends it to the seam.
+bool circle_clear_of_line(const Point2& a, const Point2& b, const Point2& c, double line, bool keep_left) {
+  const double ex = b.x - a.x, ey = b.y - a.y, fx = c.x - a.x, fy = c.y - a.y;
+  const double d = ex * fy - ey * fx;
+  const double d_size = std::abs(ex * fy) + std::abs(ey * fx);
+  if (!(d > 1e-6 * d_size) || !(d_size > 1e-280) || !(d_size < 1e280)) return false;
+  const double e2 = ex * ex + ey * ey, f2 = fx * fx + fy * fy;
+  const double nx = fy * e2 - ey * f2, ny = ex * f2 - fx * e2;
+  const double n_size = (std::abs(fy) + std::abs(fx)) * e2 + (std::abs(ey) + std::abs(ex)) * f2;
+  const double ux = nx / (2 * d), uy = ny / (2 * d);  // The centre, from a.
+  const double r = std::sqrt(ux * ux + uy * uy);
+  const double error = 1e-9 * n_size / (2 * d) + 1e-7 * (std::abs(ux) + std::abs(uy) + r);
+  const double gap = keep_left ? line - a.x : a.x - line;  // One rounding: relative 2^-53.
+  const double reach = keep_left ? ux + r : r - ux;        // How far past a the circle extends toward the line.
+  return std::isfinite(error) && gap * (1 - 1e-12) - reach > 2 * error;
+}
+
+}  // namespace
+
+// The merge's steps, with access to the triangulations' slots.
+class BatchInHalves {
+ public:
+  // One half after its build: which of its slots are marked, and its seam
+  // vertices (finite corners of marked triangles) in its own handles.
+  struct Seam {
+    std::vector<std::uint8_t> marked;          // Per slot of the half: live and not kept.
+    std::vector<TriangleId> marked_triangles;  // Those slots.
+    std::vector<VertexId> vertices;            // Their finite corners, each once.
+    std::vector<VertexId> seam_vertex;         // Per vertex of the half: its handle in D(S), or none.
+  };
+
+  // Marks the half's triangles that may reach across `line`: a flood from a
+  // frame triangle (the one holding `outside`, a point of the other half,
+  // which lies outside this half's hull) through the triangles it marks.
+  // Every triangle whose circle holds a point r of the other half is found:
+  // r's conflict zone is connected, holds the frame triangle around r, and
+  // is marked throughout (each of its circles holds r, so none is clear of
+  // the line). An unmarked triangle the flood never reaches is kept, being
+  // in D(P) whatever the test would say. The flood costs the seam, not n.
+  static void mark(const Triangulation& half, double line, bool keep_left, const Point2& outside, Seam& seam) {
+    const FramePredicates frame(half.points_);
+    seam.marked.assign(half.triangles_.size(), 0);
+    seam.seam_vertex.assign(half.points_.size(), VertexId::none());
+    std::vector<std::uint8_t> seen(half.triangles_.size(), 0);
+    std::vector<TriangleId> stack = {half.walk(outside, half.last_triangle_, nullptr).triangle};
+    seen[stack.front().value()] = 1;
+    while (!stack.empty()) {
+      const TriangleId t = stack.back();
+      stack.pop_back();
+      const auto& v = half.triangles_[t.value()].vertices;
+      const bool frame_triangle = Triangulation::is_frame(v[0]) || Triangulation::is_frame(v[1]) ||
+                                  Triangulation::is_frame(v[2]);
+      if (!frame_triangle &&
+          circle_clear_of_line(frame.point(v[0]), frame.point(v[1]), frame.point(v[2]), line, keep_left))
+        continue;
+      seam.marked[t.value()] = 1;
+      seam.marked_triangles.push_back(t);
+      for (VertexId corner : v)
+        if (!Triangulation::is_frame(corner) && seam.seam_vertex[corner.value()].is_none()) {
+          seam.seam_vertex[corner.value()] = VertexId(0);  // Listed; its D(S) handle comes later.
+          seam.vertices.push_back(corner);
+        }
+      for (TriangleId u : half.triangles_[t.value()].neighbours)
+        if (!u.is_none() && !seen[u.value()]) seen[u.value()] = 1, stack.push_back(u);
+    }
+  }
+
+  // An edge of a kept triangle (`kept`, across from its corner `index`, in
+  // the half's slots) whose neighbour is marked, and the triangle of D(S) on
+  // its other side (`hole`, across from its corner `hole_index`).
+  struct Wall {
+    bool right_half;
+    TriangleId kept;
+    int index;
+    TriangleId hole;
+    int hole_index;
+  };
+
+  // The batch into the empty `whole`, in `sequence`: the left half's points
+  // first, `left` of them, built in `whole`, then the rest. release_input,
+  // when given, is called once the points and z are no longer read.
+  static BatchResult run(Triangulation& whole, std::span<const Point2> points, std::span<const double> z,
+                         std::span<const std::uint32_t> sequence, std::size_t left,
+                         const std::function<void()>& release_input, const Triangulation::BatchProgress& progress,
+                         BatchResult result);
+};
+
+bool Triangulation::builds_in_halves(InsertionOrder order, std::size_t count) const {
+  const unsigned threads = options_.build_threads == 0 ? std::thread::hardware_concurrency() : options_.build_threads;
+  const bool spatial = order == InsertionOrder::spatial ||
+                       (order == InsertionOrder::automatic && options_.locate == LocateMethod::walk);
+  return threads >= 2 && spatial && options_.locate == LocateMethod::walk && count >= kMinimumBatchInHalves &&
+         count < kFirstFrameVertex && points_.empty() && !journal_->enabled() && !options_.record_changes &&
+         !watch_slots_;
+}
+
+std::vector<std::uint32_t> Triangulation::sequence_in_halves(std::span<const Point2> points, std::size_t& left) {
+  const std::size_t n = points.size();
+  // The median of a stride through the input. It needs only to balance the
+  // halves: a sorted input gives its quantiles, a shuffled one a sample.
+  std::vector<Point2> sample;
+  for (std::size_t k = 0; k < 1023; ++k) sample.push_back(points[k * n / 1023]);
+  std::nth_element(sample.begin(), sample.begin() + 511, sample.end(), lexicographically_less);
+  const Point2 median = sample[511];
+  std::vector<std::uint32_t> below, above;
+  below.reserve(n / 2 + n / 8);
+  above.reserve(n / 2 + n / 8);
+  for (std::uint32_t i = 0; i < n; ++i) (lexicographically_less(points[i], median) ? below : above).push_back(i);
+  left = 0;
+  if (below.size() < n / 4 || above.size() < n / 4) return insertion_sequence(points, InsertionOrder::spatial);
+  // Each half in its own spatial order, on its own thread, each with a
+  // generator of its own drawn from the triangulation's, so that the result
+  // depends on the seed alone.
+  std::mt19937_64 below_random(random_()), above_random(random_());
+  std::vector<std::uint32_t> above_order;
+  {
+    std::jthread worker([&] { above_order = brio_order(points, std::move(above), above_random); });
+    below = brio_order(points, std::move(below), below_random);
+  }
+  left = below.size();
+  below.insert(below.end(), above_order.begin(), above_order.end());
+  return below;
+}
+
+BatchResult Triangulation::insert_in_halves(std::span<const Point2> points, std::span<const double> z,
+                                            std::span<const std::uint32_t> sequence, std::size_t left,
+                                            const std::function<void()>& release_input, const BatchProgress& progress,
+                                            BatchResult result) {
+  const std::size_t n = sequence.size();
+  result = BatchInHalves::run(*this, points, z, sequence, left, release_input, progress, std::move(result));
+  end_update(n - result.duplicates.size());
+  if (progress) progress(n, n);
+  return result;
+}
+
+BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> points, std::span<const double> z,
+                               std::span<const std::uint32_t> sequence, std::size_t left,
+                               const std::function<void()>& release_input,
+                               const Triangulation::BatchProgress& progress, BatchResult result) {
+  const std::size_t n = sequence.size();
+  const std::size_t right_count = n - left;
+
+  // The right half in a triangulation of its own: its vertex k is the
+  // whole's slot left + k.
+  Options half_options = whole.options_;
+  half_options.build_threads = 1;
+  half_options.max_versions = 0;
+  half_options.record_changes = false;
+  Triangulation right(half_options);
+
+  // The slots in insertion order, each half's gathered by its own thread
+  // (the whole's vertex arrays, and the right half's copy of its points).
+  whole.points_.resize(n);
+  whole.elevations_.resize(n);
+  whole.vertex_triangle_.assign(n, TriangleId::none());
+  whole.triangles_.reserve(2 * n + 16);
+  right.points_.resize(right_count);
+  right.vertex_triangle_.assign(right_count, TriangleId::none());
+  right.triangles_.reserve(2 * right_count + 16);
+  double left_max_x = -std::numeric_limits<double>::infinity();
+  double right_min_x = std::numeric_limits<double>::infinity();
+  auto gather = [&](std::size_t begin, std::size_t end, double& min_x, double& max_x) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t i = sequence[k];
+      assert(std::isfinite(points[i].x) && std::isfinite(points[i].y));
+      whole.points_[k] = points[i];
+      whole.elevations_[k] = z.empty() ? 0.0 : z[i];
+      min_x = std::min(min_x, points[i].x);
+      max_x = std::max(max_x, points[i].x);
+    }
+  };
+  {
+    double unused_min = 0, unused_max = 0;
+    std::jthread worker([&] {
+      gather(left, n, right_min_x, unused_max);
+      std::copy(whole.points_.begin() + std::ptrdiff_t(left), whole.points_.end(), right.points_.begin());
+    });
+    gather(0, left, unused_min, left_max_x);
+  }
+  if (release_input) release_input();
+
+  Seam left_seam, right_seam;
+  BatchResult right_result;
+  std::exception_ptr right_failure;
+  {
+    std::jthread worker([&] {
+      try {
+        right_result = right.insert_sequence(0, sequence.subspan(left), n, {}, {});
+        mark(right, left_max_x, /*keep_left=*/false, whole.points_[0], right_seam);
+      } catch (...) {
+        right_failure = std::current_exception();
+      }
+    });
+    // This thread reports progress for both, the halves being about equal.
+    Triangulation::BatchProgress left_progress;
+    if (progress)
+      left_progress = [&](std::size_t done, std::size_t total) { progress(std::min(n, done * n / total), n); };
+    result = whole.insert_sequence(0, sequence.first(left), n, left_progress, std::move(result));
+    mark(whole, right_min_x, /*keep_left=*/true, right.points_[0], left_seam);
+  }
+  if (right_failure) std::rethrow_exception(right_failure);
+
+  // D(S) in a scratch triangulation.
+  std::vector<Point2> seam_points;
+  std::vector<VertexId> whole_of_seam;  // Per D(S) vertex: its handle in the whole.
+  seam_points.reserve(left_seam.vertices.size() + right_seam.vertices.size());
+  for (VertexId v : left_seam.vertices) seam_points.push_back(whole.points_[v.value()]);
+  for (VertexId v : right_seam.vertices) seam_points.push_back(right.points_[v.value()]);
+  Options seam_options = half_options;
+  Triangulation seam(seam_options);
+  const BatchResult seam_batch = seam.insert_batch(seam_points, {}, InsertionOrder::spatial);
+  whole_of_seam.resize(seam_points.size());
+  {
+    std::size_t s = 0;
+    for (VertexId v : left_seam.vertices) {
+      const VertexId in_seam = seam_batch.vertex_of_input[s++];
+      left_seam.seam_vertex[v.value()] = in_seam;
+      whole_of_seam[in_seam.value()] = v;
+    }
+    for (VertexId v : right_seam.vertices) {
+      const VertexId in_seam = seam_batch.vertex_of_input[s++];
+      right_seam.seam_vertex[v.value()] = in_seam;
+      whole_of_seam[in_seam.value()] = VertexId(std::uint32_t(left + v.value()));
+    }
+  }
+  auto seam_handle = [](const Seam& side, VertexId v) {
+    return Triangulation::is_frame(v) ? v : side.seam_vertex[v.value()];
+  };
+
+  // The walls between kept and marked triangles, and the triangles of D(S)
+  // behind them.
+  std::vector<Wall> walls;
+  std::vector<std::uint8_t> wall_edges(seam.triangles_.size(), 0);  // Per D(S) slot: a bit per wall edge.
+  auto find_walls = [&](const Triangulation& half, const Seam& side, bool right_half) {
+    for (TriangleId t : side.marked_triangles)
+      for (TriangleId k : half.triangles_[t.value()].neighbours) {
+        if (k.is_none() || side.marked[k.value()]) continue;
+        const int i = half.index_of_neighbour(k, t);
+        const auto& v = half.triangles_[k.value()].vertices;
+        const VertexId a = seam_handle(side, v[(i + 1) % 3]), b = seam_handle(side, v[(i + 2) % 3]);
+        const auto [hole, j] = seam.triangle_with_edge(b, a);
+        if (hole.is_none())
+          throw std::logic_error("tin: a seam edge of a batch built in halves is missing from D(S)");
+        wall_edges[hole.value()] |= std::uint8_t(1u << j);
+        walls.push_back({right_half, k, i, hole, j});
+      }
+  };
+  find_walls(whole, left_seam, false);
+  find_walls(right, right_seam, true);
+
+  // The hole: D(S)'s triangles reached from the walls without crossing one.
+  std::vector<std::uint8_t> in_hole(seam.triangles_.size(), 0);
+  std::vector<TriangleId> hole, stack;
+  for (const Wall& w : walls)
+    if (!in_hole[w.hole.value()]) in_hole[w.hole.value()] = 1, stack.push_back(w.hole);
+  if (walls.empty()) {
+    // Nothing kept (collinear halves have only frame triangles): S is every
+    // point, and D(S) is the whole TIN.
+    for (std::size_t t = 0; t < seam.triangles_.size(); ++t)
+      if (!seam.triangles_[t].vertices[0].is_none()) in_hole[t] = 1, hole.push_back(TriangleId(std::uint32_t(t)));
+  }
+  while (!stack.empty()) {
+    const TriangleId t = stack.back();
+    stack.pop_back();
+    hole.push_back(t);
+    for (int j = 0; j < 3; ++j) {
+      const TriangleId u = seam.triangles_[t.value()].neighbours[j];
+      if ((wall_edges[t.value()] >> j & 1u) || u.is_none() || in_hole[u.value()]) continue;
+      in_hole[u.value()] = 1;
+      stack.push_back(u);
+    }
+  }
+  std::sort(hole.begin(), hole.end());  // Slots in a fixed order whatever the flood's.
+
+  // The whole's slots: its own kept ones where they are, the marked ones freed,
+  // the right half's appended after them, the hole's in the freed slots.
+  auto& slots = whole.triangles_;
+  for (TriangleId t : left_seam.marked_triangles) {
+    slots[t.value()].vertices[0] = VertexId::none();
+    whole.free_triangles_.push_back(t);
+  }
+  const std::uint32_t base = static_cast<std::uint32_t>(slots.size());
+  auto whole_vertex = [&](VertexId v) {
+    return Triangulation::is_frame(v) || v.is_none() ? v : VertexId(std::uint32_t(left + v.value()));
+  };
+  for (std::size_t s = 0; s < right.triangles_.size(); ++s) {
+    Triangulation::TriangleRecord record = right.triangles_[s];
+    if (record.vertices[0].is_none() || right_seam.marked[s]) {
+      record.vertices[0] = VertexId::none();
+      whole.free_triangles_.push_back(TriangleId(base + std::uint32_t(s)));
+    } else {
+      for (VertexId& v : record.vertices) v = whole_vertex(v);
+      for (TriangleId& u : record.neighbours)
+        u = u.is_none() || right_seam.marked[u.value()] ? TriangleId::none() : TriangleId(base + u.value());
+    }
+    slots.push_back(record);
+  }
+  for (std::size_t k = 0; k < right_count; ++k) {
+    const TriangleId t = right.vertex_triangle_[k];
+    whole.vertex_triangle_[left + k] = t.is_none() ? t : TriangleId(base + t.value());
+  }
+  std::vector<TriangleId> slot_of_hole(seam.triangles_.size(), TriangleId::none());
+  // Freed slots from the back of the list: the right half's, then the left's.
+  for (TriangleId t : hole) {
+    if (whole.free_triangles_.empty()) {
+      slot_of_hole[t.value()] = TriangleId(std::uint32_t(slots.size()));
+      slots.push_back({});
+    } else {
+      slot_of_hole[t.value()] = whole.free_triangles_.back();
+      whole.free_triangles_.pop_back();
+    }
+  }
+  for (TriangleId t : hole) {
+    const auto& record = seam.triangles_[t.value()];
+    auto& into = slots[slot_of_hole[t.value()].value()];
+    for (int j = 0; j < 3; ++j) {
+      const VertexId v = record.vertices[j];
+      into.vertices[j] = Triangulation::is_frame(v) ? v : whole_of_seam[v.value()];
+      const TriangleId u = record.neighbours[j];
+      into.neighbours[j] = (wall_edges[t.value()] >> j & 1u) || u.is_none() ? TriangleId::none()
+                                                                              : slot_of_hole[u.value()];
+      if (!Triangulation::is_frame(into.vertices[j])) whole.vertex_triangle_[into.vertices[j].value()] = slot_of_hole[t.value()];
+    }
+  }
+  for (const Wall& w : walls) {
+    const TriangleId kept = w.right_half ? TriangleId(base + w.kept.value()) : w.kept;
+    const TriangleId behind = slot_of_hole[w.hole.value()];
+    slots[kept.value()].neighbours[w.index] = behind;
+    slots[behind.value()].neighbours[w.hole_index] = kept;
+  }
+  whole.last_triangle_ = slot_of_hole[hole.front().value()];
+  whole.live_vertex_count_ += right.live_vertex_count_;
+  Statistics& stats = whole.stats_;
+  const Statistics& other = right.stats_;
+  stats.insertions += other.insertions;
+  stats.duplicates += other.duplicates;
+  stats.edge_swaps += other.edge_swaps + seam.stats_.edge_swaps;
+  stats.point_moves += other.point_moves + seam.stats_.point_moves;
+  stats.triangles_created += other.triangles_created + seam.stats_.triangles_created;
+  stats.edge_splits += other.edge_splits;
+  stats.seam_points += seam_points.size();
+
+  // The right half's inputs, in the whole's handles.
+  for (std::size_t k = left; k < n; ++k) {
+    const std::uint32_t input = sequence[k];
+    result.vertex_of_input[input] = whole_vertex(right_result.vertex_of_input[input]);
+  }
+  for (DuplicatePoint d : right_result.duplicates) {
+    d.kept = whole_vertex(d.kept);
+    result.duplicates.push_back(d);
+  }
+  std::sort(result.duplicates.begin(), result.duplicates.end(),
+            [](const DuplicatePoint& a, const DuplicatePoint& b) { return a.input_index < b.input_index; });
+  return result;
+}
+
+}  // namespace tin
