@@ -171,6 +171,7 @@ struct Contender {
 
 const std::vector<Contender> kContenders = {
     {"ours-bulk", "cgal-range", true},
+    {"ours-bulk-2t", "cgal-range", true},
     {"ours-bucketing", "cgal-range", false},
     {"cgal-range", "", true},
     {"ours-online-dag", "cgal-hierarchy", false},
@@ -276,6 +277,24 @@ Run run_contender(const std::string& name, const Dataset& data, const std::vecto
         [&] {
           auto t = std::make_unique<tin::Triangulation>(our_options(tin::LocateMethod::walk, seed));
           t->insert_batch(data.points, {}, tin::InsertionOrder::spatial);
+          return t;
+        },
+        [&](Run& run, const tin::Triangulation& t) { finish_ours(run, t, config, ranker); });
+  }
+  if (name == "ours-bulk-2t") {
+    // The same batch as two halves on two threads (Options::build_threads),
+    // which asks for no journal: nothing will undo the batch.
+    return measure(
+        [&] {
+          tin::Options options = our_options(tin::LocateMethod::walk, seed);
+          options.max_versions = 0;
+          options.build_threads = 2;
+          auto t = std::make_unique<tin::Triangulation>(options);
+          t->insert_batch(data.points, {}, tin::InsertionOrder::spatial);
+          if (t->statistics().seam_points == 0) {
+            std::cerr << "tin-bench-build: ours-bulk-2t was built on one thread (a split did not balance)\n";
+            std::exit(1);
+          }
           return t;
         },
         [&](Run& run, const tin::Triangulation& t) { finish_ours(run, t, config, ranker); });
@@ -613,7 +632,7 @@ void usage() {
                "  --no-journal also sets max_versions=0 (no undo journal)\n"
                "  default   10^5 sets (R=3, bulk builds R=5) and 10^6 sets (R=2, bulk builds R=3);\n"
                "  --quick: 10^5 sets only; --large: adds uniform 10^7 (R=1); --reps R: R for everything\n"
-               "  contenders: ours-bulk ours-bucketing cgal-range ours-online-dag ours-online-walk cgal-hierarchy\n"
+               "  contenders: ours-bulk ours-bulk-2t ours-bucketing cgal-range ours-online-dag ours-online-walk cgal-hierarchy\n"
                "  datasets:   uniform-1e5 gaussian-1e5 grid-316 uniform-1e6 gaussian-1e6 grid-1000 uniform-1e7\n";
 }
 

@@ -40,6 +40,9 @@ const char* const kBuildUsage =
     "  --order ORDER      random, given (file order) or spatial (BRIO along a Hilbert curve);\n"
     "                     default: random for dag and bucket, spatial for walk\n"
     "  --seed N           seed of the random orders (default 1)\n"
+    "  --threads N        threads for the walk's spatial build (default 0: every core); with two or\n"
+    "                     more, 32768 points or more are built as two halves at once. The output\n"
+    "                     is the same file whatever the threads, locate method, order or seed\n"
     "  --duplicates POLICY  points with equal x and y: keep-first (default; the others reported),\n"
     "                     keep-last (the last one's z), average (the mean z of all) or error\n"
     "  --stats            print statistics as one JSON object on stdout\n"
@@ -118,7 +121,7 @@ int build_command(const std::vector<std::string>& raw) {
     return 0;
   }
   std::set<std::string> valued = point_input_option_names();
-  valued.insert({"output", "locate", "order", "seed", "duplicates", "output-format"});
+  valued.insert({"output", "locate", "order", "seed", "threads", "duplicates", "output-format"});
   const Arguments args(expand_optional_utm_zone(raw), with_geographic_valued_options(valued),
                        with_geographic_flags({"stats", "ascii", "ply-ascii", "quiet"}));
   const bool quiet = args.flag("quiet");
@@ -131,6 +134,9 @@ int build_command(const std::vector<std::string>& raw) {
   Options options;
   options.locate = parse_locate(locate_name);
   options.seed = args.unsigned_value_or("seed", 1);
+  const std::uint64_t threads = args.unsigned_value_or("threads", 0);
+  if (threads > 1024) throw UsageError("option --threads takes 0 (every core) to 1024, not " + std::to_string(threads));
+  options.build_threads = static_cast<unsigned>(threads);
   options.record_changes = false;  // Nobody watches a batch build,
   options.max_versions = 0;        // and nobody undoes it.
   const InsertionOrder order = args.value("order") ? parse_order(*args.value("order")) : InsertionOrder::automatic;
@@ -285,6 +291,7 @@ int build_command(const std::vector<std::string>& raw) {
         .field("locate", locate_name)
         .field("order", order_name(order, options.locate))
         .field("seed", options.seed)
+        .field("seam_points", s.seam_points)
         .field("edge_swaps", s.edge_swaps)
         .field("edge_splits", s.edge_splits)
         .field("point_moves", s.point_moves)

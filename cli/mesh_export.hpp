@@ -1,5 +1,10 @@
 // The TIN of a Triangulation as a mesh for the writers of tin_io: the given
-// live vertices in the given order, then every finite triangle.
+// live vertices in the given order, then every finite triangle in a
+// canonical order: each triangle's corners counter-clockwise from its least
+// output index, the triangles sorted by that index, then by the next. The
+// order depends on the TIN and the vertex order alone, so a file is the same
+// whatever built the triangulation: locate method, insertion order, seed,
+// threads (Options::build_threads), or edits replayed.
 #pragma once
 
 #include <span>
@@ -18,8 +23,9 @@ io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_
 // The same mesh handed to a writer block by block from the triangulation
 // (io/mesh_source.hpp), without the copy that export_mesh makes: vertex k is
 // vertex_order[k], with elevation z_of_vertex[its slot] when z_of_vertex is
-// not empty (duplicates merged by keep-last or average); the triangles come
-// in slot order, as from finite_triangles(). Holds 4 bytes per vertex slot.
+// not empty (duplicates merged by keep-last or average); the triangles in
+// the canonical order. Holds 4 bytes per vertex slot, and while the
+// triangles are handed over, 4 per vertex and 8 per triangle more.
 class TriangulationMesh final : public io::MeshSource {
  public:
   TriangulationMesh(const Triangulation& tin, std::span<const VertexId> vertex_order,

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "tin_io/mesh_reader.hpp"
 #include "tin_io/number_format.hpp"
@@ -110,19 +111,60 @@ TEST_F(Cli, EveryLocateMethodAndOrderGivesTheSameMesh) {
       const fs::path output = dir_ / "grid.off";
       ASSERT_EQ(run("build " + input.string() + " -o " + output.string() + " --locate " + locate + " --order " +
                     order).exit_code, 0);
-      // The same triangles; compare as sorted rotated triples.
-      const tin::io::Mesh mesh = tin::io::read_mesh(output);
-      std::vector<std::array<std::uint32_t, 3>> triangles;
-      for (auto t : mesh.triangles) {
-        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-        triangles.push_back(t);
-      }
-      std::sort(triangles.begin(), triangles.end());
-      std::string canonical;
-      for (const auto& t : triangles) canonical += std::to_string(t[0]) + "," + std::to_string(t[1]) + "," + std::to_string(t[2]) + ";";
-      if (reference.empty()) reference = canonical;
-      EXPECT_EQ(canonical, reference) << locate << " " << order;
+      // The same triangles, written in the same canonical order: the same file.
+      const std::string written = slurp(output);
+      if (reference.empty()) reference = written;
+      EXPECT_EQ(written, reference) << locate << " " << order;
     }
+}
+
+TEST_F(Cli, BuildOnTwoThreadsWritesTheSameFile) {
+  // Enough points for the halves (Triangulation::kMinimumBatchInHalves), a
+  // grid among them (cocircular cells), and a duplicate.
+  std::string xyz;
+  std::mt19937_64 random(8);
+  for (int i = 0; i < 30000; ++i)
+    xyz += tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " +
+           tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " + std::to_string(i) + "\n";
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j) xyz += std::to_string(2 + i) + " " + std::to_string(j) + " 1\n";
+  xyz += "50 50 7\n";
+  const fs::path input = file("points.xyz", xyz);
+  for (const char* extension : {".ply", ".off"}) {
+    std::string reference;
+    for (const char* threads : {"1", "2", "0"}) {
+      const fs::path output = dir_ / (std::string("tin") + extension);
+      const Outcome built = run("build " + input.string() + " -o " + output.string() + " --threads " + threads +
+                                " --stats --quiet");
+      ASSERT_EQ(built.exit_code, 0) << built.err;
+      // Two halves on two threads, or on every core when there are two.
+      const bool halves = built.out.find("\"seam_points\": 0,") == std::string::npos;
+      const bool expected = std::string(threads) == "2" ||
+                            (std::string(threads) == "0" && std::thread::hardware_concurrency() >= 2);
+      EXPECT_EQ(halves, expected) << threads << ": " << built.out;
+      const std::string written = slurp(output);
+      if (reference.empty()) {
+        reference = written;
+        // The canonical order: each triangle from its least index, sorted by it, then by the next.
+        const tin::io::Mesh mesh = tin::io::read_mesh(output);
+        ASSERT_EQ(mesh.vertices.size(), 40000u);
+        for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+          const auto& t = mesh.triangles[k];
+          ASSERT_TRUE(t[0] < t[1] && t[0] < t[2]) << "triangle " << k;
+          if (k > 0) {
+            ASSERT_LT((std::array{mesh.triangles[k - 1][0], mesh.triangles[k - 1][1]}), (std::array{t[0], t[1]}))
+                << "triangle " << k;
+          }
+        }
+      }
+      EXPECT_EQ(written, reference) << extension << ", --threads " << threads;
+    }
+  }
+  const Outcome refused = run("build " + input.string() + " -o " + (dir_ / "x.ply").string() + " --threads 5000");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("option --threads takes 0 (every core) to 1024, not 5000"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.ply"));
 }
 
 TEST_F(Cli, ReplayAppliesAddRemoveUndoRedo) {

@@ -231,6 +231,7 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   if (release_input) release_input();
 
   Seam left_seam, right_seam;
+  std::size_t left_end = 0;  // The left half's slot count.
   BatchResult right_result;
   std::exception_ptr right_failure;
   {
@@ -248,6 +249,11 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
       left_progress = [&](std::size_t done, std::size_t total) { progress(std::min(n, done * n / total), n); };
     result = whole.insert_sequence(0, sequence.first(left), n, left_progress, std::move(result));
     mark(whole, right_min_x, /*keep_left=*/true, right.points_[0], left_seam);
+    // The right half's slots go after the left's. Fresh pages cost a fault
+    // each (on this kind of machine, more than the copy into them): take
+    // them now, while the other thread may still be building.
+    left_end = whole.triangles_.size();
+    whole.triangles_.resize(std::max(whole.triangles_.capacity(), left_end + 2 * right_count + 16));
   }
   if (right_failure) std::rethrow_exception(right_failure);
 
@@ -330,7 +336,9 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     slots[t.value()].vertices[0] = VertexId::none();
     whole.free_triangles_.push_back(t);
   }
-  const std::uint32_t base = static_cast<std::uint32_t>(slots.size());
+  const std::uint32_t base = static_cast<std::uint32_t>(left_end);
+  std::size_t end = base + right.triangles_.size();  // The slots in use.
+  if (slots.size() < end) slots.resize(end);
   auto whole_vertex = [&](VertexId v) {
     return Triangulation::is_frame(v) || v.is_none() ? v : VertexId(std::uint32_t(left + v.value()));
   };
@@ -344,7 +352,7 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
       for (TriangleId& u : record.neighbours)
         u = u.is_none() || right_seam.marked[u.value()] ? TriangleId::none() : TriangleId(base + u.value());
     }
-    slots.push_back(record);
+    slots[base + s] = record;
   }
   for (std::size_t k = 0; k < right_count; ++k) {
     const TriangleId t = right.vertex_triangle_[k];
@@ -354,8 +362,8 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   // Freed slots from the back of the list: the right half's, then the left's.
   for (TriangleId t : hole) {
     if (whole.free_triangles_.empty()) {
-      slot_of_hole[t.value()] = TriangleId(std::uint32_t(slots.size()));
-      slots.push_back({});
+      if (end == slots.size()) slots.emplace_back();
+      slot_of_hole[t.value()] = TriangleId(std::uint32_t(end++));
     } else {
       slot_of_hole[t.value()] = whole.free_triangles_.back();
       whole.free_triangles_.pop_back();
@@ -379,6 +387,7 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     slots[kept.value()].neighbours[w.index] = behind;
     slots[behind.value()].neighbours[w.hole_index] = kept;
   }
+  slots.resize(end);
   whole.last_triangle_ = slot_of_hole[hole.front().value()];
   whole.live_vertex_count_ += right.live_vertex_count_;
   Statistics& stats = whole.stats_;
