@@ -2,98 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <memory>
-#include <thread>
+
+#include "canonical_triangles.hpp"
 
 namespace tin::cli {
-
-namespace {
-
-// The finite triangles in output indices, in the canonical order (see
-// mesh_export.hpp): bucketed by their least index, a count and a scatter
-// over the slots, then each bucket (two triangles on average) sorted by the
-// next index. 4 bytes per vertex and 8 per triangle while it lives.
-//
-// Both passes are random access into arrays of fresh pages, and each page's
-// first touch is costly (on this project's machines about 5 ms per MB, more
-// than the rest of the work at 10^7 points), so two threads share every
-// pass, the slots or buckets split between them, counting and claiming
-// places by atomic increments. The order places are claimed in varies; the
-// sort within each bucket makes the result the same.
-class CanonicalTriangles {
- public:
-  CanonicalTriangles(const Triangulation& tin, std::span<const std::uint32_t> index_of_vertex,
-                     std::size_t vertex_count)
-      : buckets_(vertex_count), end_(new std::uint32_t[vertex_count + 1]) {
-    const std::size_t slots = tin.triangle_slot_count();
-    const auto each_rotated = [&](std::size_t begin, std::size_t end, auto&& take) {
-      for (std::size_t slot = begin; slot < end; ++slot) {
-        const TriangleId t(static_cast<std::uint32_t>(slot));
-        if (!tin.is_finite(t)) continue;
-        const std::uint32_t a = index_of_vertex[tin.vertex(t, 0).value()];
-        const std::uint32_t b = index_of_vertex[tin.vertex(t, 1).value()];
-        const std::uint32_t c = index_of_vertex[tin.vertex(t, 2).value()];
-        if (a < b && a < c)
-          take(a, b, c);
-        else if (b < c)
-          take(b, c, a);
-        else
-          take(c, a, b);
-      }
-    };
-    // Runs part(begin, end) on [0, count) split in two, the second half on another thread.
-    const auto on_two_threads = [](std::size_t count, auto&& part) {
-      std::jthread other([&] { part(count / 2, count); });
-      part(0, count / 2);
-    };
-    std::uint32_t* const end = end_.get();
-    on_two_threads(buckets_ + 1, [&](std::size_t begin, std::size_t finish) {
-      std::fill(end + begin, end + finish, 0u);
-    });
-    // end[k + 1] counts bucket k, then the prefix sums make end[k] its start;
-    // the scatter advances each start to its bucket's end.
-    on_two_threads(slots, [&](std::size_t begin, std::size_t finish) {
-      each_rotated(begin, finish, [&](std::uint32_t first, std::uint32_t, std::uint32_t) {
-        std::atomic_ref<std::uint32_t>(end[first + 1]).fetch_add(1, std::memory_order_relaxed);
-      });
-    });
-    for (std::size_t k = 1; k <= buckets_; ++k) end[k] += end[k - 1];
-    count_ = end[buckets_];
-    rest_.reset(new std::array<std::uint32_t, 2>[count_]);
-    on_two_threads(slots, [&](std::size_t begin, std::size_t finish) {
-      each_rotated(begin, finish, [&](std::uint32_t first, std::uint32_t second, std::uint32_t third) {
-        const std::uint32_t at = std::atomic_ref<std::uint32_t>(end[first]).fetch_add(1, std::memory_order_relaxed);
-        rest_[at] = {second, third};
-      });
-    });
-    // end[k] is now where bucket k ends, the next one's start.
-    on_two_threads(buckets_, [&](std::size_t begin, std::size_t finish) {
-      for (std::size_t k = begin; k < finish; ++k)
-        std::sort(rest_.get() + (k == 0 ? 0 : end[k - 1]), rest_.get() + end[k]);
-    });
-  }
-
-  // take(a, b, c) for every triangle, in the canonical order.
-  template <class Take>
-  void each(Take&& take) const {
-    std::uint32_t begin = 0;
-    for (std::uint32_t first = 0; first < buckets_; ++first) {
-      for (std::uint32_t k = begin; k < end_[first]; ++k) take(first, rest_[k][0], rest_[k][1]);
-      begin = end_[first];
-    }
-  }
-
-  std::size_t size() const { return count_; }
-
- private:
-  std::size_t buckets_;                              // One per vertex: its least-index triangles.
-  std::unique_ptr<std::uint32_t[]> end_;             // Per bucket: where it ends in rest_.
-  std::unique_ptr<std::array<std::uint32_t, 2>[]> rest_;  // Per triangle: its other two indices.
-  std::size_t count_ = 0;
-};
-
-}  // namespace
 
 io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_order) {
   io::Mesh mesh;
@@ -104,9 +16,9 @@ io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_
     const Point2 p = tin.point(v);
     mesh.vertices.push_back({p.x, p.y, tin.elevation(v)});
   }
-  const CanonicalTriangles triangles(tin, index_of_vertex, mesh.vertices.size());
-  mesh.triangles.reserve(triangles.size());
-  triangles.each([&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.push_back({a, b, c}); });
+  mesh.triangles.reserve(tin.finite_triangle_count());
+  each_canonical_triangle(tin, index_of_vertex, mesh.vertices.size(),
+                          [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.push_back({a, b, c}); });
   return mesh;
 }
 
@@ -139,10 +51,9 @@ void TriangulationMesh::each_vertex_block(const std::function<void(VertexBlock)>
 }
 
 void TriangulationMesh::each_triangle_block(const std::function<void(TriangleBlock)>& take) const {
-  const CanonicalTriangles triangles(tin_, index_of_vertex_, vertex_order_.size());
   std::array<std::array<std::uint32_t, 3>, block_size> block;
   std::size_t count = 0;
-  triangles.each([&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  each_canonical_triangle(tin_, index_of_vertex_, vertex_order_.size(), [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     block[count++] = {a, b, c};
     if (count == block_size) take(TriangleBlock(block.data(), count)), count = 0;
   });

@@ -25,7 +25,8 @@ io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_
 // vertex_order[k], with elevation z_of_vertex[its slot] when z_of_vertex is
 // not empty (duplicates merged by keep-last or average); the triangles in
 // the canonical order. Holds 4 bytes per vertex slot, and while the
-// triangles are handed over, 4 per vertex and 8 per triangle more.
+// triangles are handed over, up to 8 MB and 8 bytes per triangle of a range
+// of 2^21 vertices more.
 class TriangulationMesh final : public io::MeshSource {
  public:
   TriangulationMesh(const Triangulation& tin, std::span<const VertexId> vertex_order,

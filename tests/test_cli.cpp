@@ -23,6 +23,16 @@ namespace fs = std::filesystem;
 using cli_fixture::Cli;
 using cli_fixture::Outcome;
 
+// `count` lines "x y i" of uniform points in the unit square, i counting from 0.
+std::string uniform_xyz(int count, std::uint64_t seed) {
+  std::string xyz;
+  std::mt19937_64 random(seed);
+  for (int i = 0; i < count; ++i)
+    xyz += tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " +
+           tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " + std::to_string(i) + "\n";
+  return xyz;
+}
+
 TEST_F(Cli, BuildWritesTheTinAndStatistics) {
   const fs::path input = file("square.xyz", "# corners and centre\n0 0 1\n1,0,2\n1 1 3\n0 1 4\n0.5 0.5 5\n");
   const Outcome r = run("build " + input.string() + " -o " + (dir_ / "tin.off").string() + " --stats");
@@ -121,11 +131,7 @@ TEST_F(Cli, EveryLocateMethodAndOrderGivesTheSameMesh) {
 TEST_F(Cli, BuildOnTwoThreadsWritesTheSameFile) {
   // Enough points for the halves (Triangulation::kMinimumBatchInHalves), a
   // grid among them (cocircular cells), and a duplicate.
-  std::string xyz;
-  std::mt19937_64 random(8);
-  for (int i = 0; i < 30000; ++i)
-    xyz += tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " +
-           tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " + std::to_string(i) + "\n";
+  std::string xyz = uniform_xyz(30000, 8);
   for (int i = 0; i < 100; ++i)
     for (int j = 0; j < 100; ++j) xyz += std::to_string(2 + i) + " " + std::to_string(j) + " 1\n";
   xyz += "50 50 7\n";
@@ -409,11 +415,7 @@ TEST_F(Cli, BuildReadsStandardInputLikeAFile) {
 // OFF, PLY and OBJ are written from the triangulation block by block, LandXML
 // and the other paths from a whole mesh: the same bytes for the same TIN.
 TEST_F(Cli, WritingFromTheTriangulationEqualsWritingAMesh) {
-  std::string xyz;
-  std::mt19937_64 random(5);
-  for (int i = 0; i < 20000; ++i)
-    xyz += tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " +
-           tin::io::format_double(double(random() >> 11) * 0x1p-53) + " " + std::to_string(i) + "\n";
+  std::string xyz = uniform_xyz(20000, 5);
   xyz += "0.5 0.5 1\n0.5 0.5 2\n";  // a duplicate: keep-last changes a vertex's z
   const fs::path input = file("points.xyz", xyz);
   for (const char* extension : {".ply", ".off", ".obj"}) {

@@ -280,6 +280,7 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
       whole_of_seam[in_seam.value()] = VertexId(std::uint32_t(left + v.value()));
     }
   }
+  right.points_ = std::vector<Point2>();  // The merge reads the right half's slots, not its points.
   auto seam_handle = [](const Seam& side, VertexId v) {
     return Triangulation::is_frame(v) ? v : side.seam_vertex[v.value()];
   };

@@ -174,9 +174,10 @@ std::uint64_t PointBuckets::redistribute(const FramePredicates& predicates, std:
 
 void PointBuckets::clear() {
   // Release the memory too: the buckets of a batch are not needed after it.
-  head_ = {};
-  next_ = {};
-  where_ = {};
+  // (Assigning {} would pick the initializer-list overload, which keeps it.)
+  head_ = decltype(head_)();
+  next_ = decltype(next_)();
+  where_ = decltype(where_)();
   waiting_ = 0;
 }
 

@@ -302,8 +302,9 @@ BatchResult Triangulation::insert_batch(std::vector<Point2>&& points, std::vecto
                                                   : insertion_sequence(points, order);
   if (left > 0) {
     const auto release = [&] {
-      points = {};
-      z = {};
+      // Their memory back (assigning {} would keep it).
+      points = std::vector<Point2>();
+      z = std::vector<double>();
     };
     return insert_in_halves(points, z, sequence, left, release, progress, {});
   }
@@ -321,8 +322,8 @@ BatchResult Triangulation::insert_batch(std::vector<Point2>&& points, std::vecto
   } else {
     points_.insert(points_.end(), points.begin(), points.end());
     elevations_.insert(elevations_.end(), z.begin(), z.end());
-    points = {};
-    z = {};
+    points = std::vector<Point2>();
+    z = std::vector<double>();
   }
   vertex_triangle_.resize(points_.size(), TriangleId::none());
   triangles_.reserve(triangles_.size() + 2 * sequence.size() + 16);
