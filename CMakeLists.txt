@@ -20,11 +20,17 @@ option(TIN_BUILD_TOOLS "Build the CLI and data generators" ON)
 option(TIN_BUILD_PLUGIN "Build the VTK filter and ParaView plugin (needs ParaView 5.11)" ON)
 option(TIN_BUILD_VTK_MODULE "Build the VTK filter alone, as a plain VTK module, against any VTK >= 9.1 (VTK_DIR)" OFF)
 option(TIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TIN_THREAD_SANITIZE "Build with ThreadSanitizer (scripts/test.sh runs the tests of the code on two threads)" OFF)
 option(TIN_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; see fuzz/README.md)" OFF)
 
 if(TIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TIN_THREAD_SANITIZE)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 add_compile_options(-Wall -Wextra)
@@ -40,7 +46,7 @@ endif()
 
 # Link-time optimisation in Release: the predicates' filters and the frame
 # checks then inline into the hot loops across files (about 10% on a build).
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT TIN_SANITIZE)
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT TIN_SANITIZE AND NOT TIN_THREAD_SANITIZE)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT tin_ipo_supported OUTPUT tin_ipo_message)
   if(tin_ipo_supported)

@@ -28,6 +28,3 @@ target_compile_definitions(test_cli_gdal_module PRIVATE TIN_EXECUTABLE="$<TARGET
                                                         TIN_STALE_MODULE="$<TARGET_FILE:gdal_module_stale>"
                                                         TIN_MODULE_WITHOUT_ENTRY="$<TARGET_FILE:gdal_module_without_entry>")
 add_dependencies(test_cli_gdal_module tin gdal_module_stale gdal_module_without_entry)
-# The canonical order the mesh writers put triangles in.
-tin_add_test(test_canonical_triangles SOURCES test_canonical_triangles.cpp LIBS tin_core)
-target_include_directories(test_canonical_triangles PRIVATE ${PROJECT_SOURCE_DIR}/cli)

@@ -6,10 +6,12 @@
 // x of R. D(L), D(R) and the final D(P) all include the three frame vertices.
 // A triangle of D(L) whose circle holds no point of R is in D(P), and
 // likewise for R; call those kept. Which are kept is decided conservatively:
-// only a finite triangle whose circumcircle lies certainly and strictly on
-// its own side of the seam (a floating-point test with a wide margin) is
-// kept; every other one, and every frame triangle, is marked. Marking a
-// triangle that D(P) has costs work, never correctness:
+// a flood from the frame marks every frame triangle it meets and every
+// finite one whose circumcircle does not lie certainly and strictly on its
+// own side of the seam (a floating-point test with a wide margin); what it
+// does not mark is kept (see mark() for why it misses no triangle whose
+// circle holds a point of the other half). Marking a triangle that D(P) has
+// costs work, never correctness:
 // - Let S be the finite vertices of the marked triangles of both halves. A
 //   triangle of D(P) that is not kept has all its finite corners in S: one
 //   with corners in L alone is a triangle of D(L) (its circle is empty of P,
