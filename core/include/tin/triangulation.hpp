@@ -172,7 +172,8 @@ class Triangulation {
   InsertResult insert(Point2 p, double z = 0.0, std::optional<std::uint64_t> user_id = std::nullopt);
 
   // Inserts a batch known in advance, in `order`. Vertex handles are issued
-  // in insertion order (for memory locality); BatchResult::vertex_of_input maps
+  // in insertion order (for memory locality; built in two halves, each half's
+  // own order, Options::build_threads); BatchResult::vertex_of_input maps
   // each input point to its vertex. `z` is empty or as long as `points`. All
   // coordinates must be finite.
   // `progress`, when given, is called now and then with the points inserted
