@@ -17,8 +17,8 @@ io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_
     mesh.vertices.push_back({p.x, p.y, tin.elevation(v)});
   }
   mesh.triangles.reserve(tin.finite_triangle_count());
-  each_canonical_triangle(tin, index_of_vertex, mesh.vertices.size(),
-                          [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.push_back({a, b, c}); });
+  const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.push_back({a, b, c}); };
+  each_canonical_triangle(tin, index_of_vertex, mesh.vertices.size(), add);
   return mesh;
 }
 
@@ -53,10 +53,11 @@ void TriangulationMesh::each_vertex_block(const std::function<void(VertexBlock)>
 void TriangulationMesh::each_triangle_block(const std::function<void(TriangleBlock)>& take) const {
   std::array<std::array<std::uint32_t, 3>, block_size> block;
   std::size_t count = 0;
-  each_canonical_triangle(tin_, index_of_vertex_, vertex_order_.size(), [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     block[count++] = {a, b, c};
     if (count == block_size) take(TriangleBlock(block.data(), count)), count = 0;
-  });
+  };
+  each_canonical_triangle(tin_, index_of_vertex_, vertex_order_.size(), add);
   if (count > 0) take(TriangleBlock(block.data(), count));
 }
 

@@ -33,6 +33,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "frame_predicates.hpp"
 #include "spatial_order.hpp"
@@ -140,8 +141,7 @@ class BatchInHalves {
 
 bool Triangulation::builds_in_halves(InsertionOrder order, std::size_t count) const {
   const unsigned threads = options_.build_threads == 0 ? std::thread::hardware_concurrency() : options_.build_threads;
-  const bool spatial = order == InsertionOrder::spatial ||
-                       (order == InsertionOrder::automatic && options_.locate == LocateMethod::walk);
+  const bool spatial = order == InsertionOrder::spatial || order == InsertionOrder::automatic;  // For the walk.
   return threads >= 2 && spatial && options_.locate == LocateMethod::walk && count >= kMinimumBatchInHalves &&
          count < kFirstFrameVertex && points_.empty() && !journal_->enabled() && !options_.record_changes &&
          !watch_slots_;
@@ -210,9 +210,9 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   right.points_.resize(right_count);
   right.vertex_triangle_.assign(right_count, TriangleId::none());
   right.triangles_.reserve(2 * right_count + 16);
-  double left_max_x = -std::numeric_limits<double>::infinity();
-  double right_min_x = std::numeric_limits<double>::infinity();
-  auto gather = [&](std::size_t begin, std::size_t end, double& min_x, double& max_x) {
+  // Gathers slots [begin, end); returns the least and the greatest x among them.
+  auto gather = [&](std::size_t begin, std::size_t end) {
+    double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
     for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t i = sequence[k];
       assert(std::isfinite(points[i].x) && std::isfinite(points[i].y));
@@ -221,14 +221,15 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
       min_x = std::min(min_x, points[i].x);
       max_x = std::max(max_x, points[i].x);
     }
+    return std::pair(min_x, max_x);
   };
+  double left_max_x = 0, right_min_x = 0;
   {
-    double unused_min = 0, unused_max = 0;
     std::jthread worker([&] {
-      gather(left, n, right_min_x, unused_max);
+      right_min_x = gather(left, n).first;
       std::copy(whole.points_.begin() + std::ptrdiff_t(left), whole.points_.end(), right.points_.begin());
     });
-    gather(0, left, unused_min, left_max_x);
+    left_max_x = gather(0, left).second;
   }
   if (release_input) release_input();
 
@@ -265,8 +266,7 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   seam_points.reserve(left_seam.vertices.size() + right_seam.vertices.size());
   for (VertexId v : left_seam.vertices) seam_points.push_back(whole.points_[v.value()]);
   for (VertexId v : right_seam.vertices) seam_points.push_back(right.points_[v.value()]);
-  Options seam_options = half_options;
-  Triangulation seam(seam_options);
+  Triangulation seam(half_options);
   const BatchResult seam_batch = seam.insert_batch(seam_points, {}, InsertionOrder::spatial);
   whole_of_seam.resize(seam_points.size());
   {
@@ -381,7 +381,8 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
       const TriangleId u = record.neighbours[j];
       into.neighbours[j] = (wall_edges[t.value()] >> j & 1u) || u.is_none() ? TriangleId::none()
                                                                               : slot_of_hole[u.value()];
-      if (!Triangulation::is_frame(into.vertices[j])) whole.vertex_triangle_[into.vertices[j].value()] = slot_of_hole[t.value()];
+      if (!Triangulation::is_frame(into.vertices[j]))
+        whole.vertex_triangle_[into.vertices[j].value()] = slot_of_hole[t.value()];
     }
   }
   for (const Wall& w : walls) {
@@ -408,12 +409,14 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     const std::uint32_t input = sequence[k];
     result.vertex_of_input[input] = whole_vertex(right_result.vertex_of_input[input]);
   }
+  // Each half's duplicates are sorted by input index already.
+  const auto left_duplicates = std::ptrdiff_t(result.duplicates.size());
   for (DuplicatePoint d : right_result.duplicates) {
     d.kept = whole_vertex(d.kept);
     result.duplicates.push_back(d);
   }
-  std::sort(result.duplicates.begin(), result.duplicates.end(),
-            [](const DuplicatePoint& a, const DuplicatePoint& b) { return a.input_index < b.input_index; });
+  std::inplace_merge(result.duplicates.begin(), result.duplicates.begin() + left_duplicates, result.duplicates.end(),
+                     [](const DuplicatePoint& a, const DuplicatePoint& b) { return a.input_index < b.input_index; });
   return result;
 }
 
