@@ -15,6 +15,7 @@ add_executable(tin
   rasterize_command.cpp
   edit_script.cpp
   mesh_export.cpp
+  canonical_triangles.cpp
   point_input_options.cpp
   ${PROJECT_SOURCE_DIR}/experiments/experiments_command.cpp
   session_command.cpp

@@ -235,6 +235,10 @@ int build_command(const std::vector<std::string>& raw) {
 
   if (!fitted) release(points.z);  // The vertices have their z, and z_of_vertex the merged ones.
 
+  // The writers take the triangulation over; the statistics are read first.
+  const Statistics stats = tin.statistics();
+  const std::size_t hull_vertices = args.flag("stats") ? tin.convex_hull().size() : 0;
+
   const auto write_start = Clock::now();
   // Vertices in input order (the first of equal points), so that vertex i of
   // the mesh is the i-th distinct point of the file.
@@ -252,7 +256,7 @@ int build_command(const std::vector<std::string>& raw) {
   }
   std::size_t vertex_count = 0, triangle_count = 0;
   if (mesh_copy) {
-    io::Mesh mesh = export_mesh(tin, vertex_order);
+    io::Mesh mesh = export_mesh(std::move(tin), vertex_order);
     if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
     if (!z_of_vertex.empty())
       for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
@@ -266,7 +270,7 @@ int build_command(const std::vector<std::string>& raw) {
     // line numbers served the messages above: the write needs the vertices only.
     release(batch.vertex_of_input);
     release(points.source_line);
-    const TriangulationMesh mesh(tin, vertex_order, z_of_vertex);
+    const TriangulationMesh mesh(std::move(tin), vertex_order, z_of_vertex);
     io::write_mesh(output, mesh, format);
     vertex_count = mesh.vertex_count(), triangle_count = mesh.triangle_count();
   }
@@ -277,7 +281,7 @@ int build_command(const std::vector<std::string>& raw) {
     std::fprintf(stderr, "tin build: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
                  vertex_count, triangle_count);
   if (args.flag("stats")) {
-    const Statistics& s = tin.statistics();
+    const Statistics& s = stats;
     JsonWriter json(std::cout, JsonWriter::Layout::one_line);
     json.begin_object()
         .field("input", args.positional().front())
@@ -286,7 +290,7 @@ int build_command(const std::vector<std::string>& raw) {
         .field("points_read", std::uint64_t(point_count))
         .field("vertices", std::uint64_t(vertex_count))
         .field("triangles", std::uint64_t(triangle_count))
-        .field("hull_vertices", std::uint64_t(tin.convex_hull().size()))
+        .field("hull_vertices", std::uint64_t(hull_vertices))
         .field("duplicates", std::uint64_t(batch.duplicates.size()))
         .field("locate", locate_name)
         .field("order", order_name(order, options.locate))

@@ -2,63 +2,72 @@
 
 #include <algorithm>
 #include <array>
+#include <vector>
 
-#include "canonical_triangles.hpp"
+#include "chunks_in_order.hpp"
 
 namespace tin::cli {
 
-io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_order) {
+namespace {
+
+// Per vertex slot, its output index: k for vertex_order[k].
+std::vector<std::uint32_t> index_of_vertices(std::span<const VertexId> vertex_order, std::size_t slots) {
+  std::vector<std::uint32_t> index(slots, 0);
+  for (std::size_t k = 0; k < vertex_order.size(); ++k) index[vertex_order[k].value()] = static_cast<std::uint32_t>(k);
+  return index;
+}
+
+// Output indices per chunk that two threads gather (chunks_in_order.hpp).
+constexpr std::size_t chunk_size = std::size_t(1) << 14;
+
+}  // namespace
+
+io::Mesh export_mesh(Triangulation&& tin, std::span<const VertexId> vertex_order) {
+  Triangulation::Arrays arrays = Triangulation::into_arrays(std::move(tin));
   io::Mesh mesh;
-  std::vector<std::uint32_t> index_of_vertex(tin.vertex_slot_count(), 0);
   mesh.vertices.reserve(vertex_order.size());
   for (VertexId v : vertex_order) {
-    index_of_vertex[v.value()] = static_cast<std::uint32_t>(mesh.vertices.size());
-    const Point2 p = tin.point(v);
-    mesh.vertices.push_back({p.x, p.y, tin.elevation(v)});
+    const Point2 p = arrays.points[v.value()];
+    mesh.vertices.push_back({p.x, p.y, arrays.elevations[v.value()]});
   }
-  mesh.triangles.reserve(tin.finite_triangle_count());
-  const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.push_back({a, b, c}); };
-  each_canonical_triangle(tin, index_of_vertex, mesh.vertices.size(), add);
+  const CanonicalTriangles triangles(std::move(arrays.triangles),
+                                     index_of_vertices(vertex_order, arrays.points.size()), vertex_order.size());
+  arrays = {};
+  mesh.triangles.reserve(triangles.size());
+  triangles.each_block([&](CanonicalTriangles::Block block) {
+    mesh.triangles.insert(mesh.triangles.end(), block.begin(), block.end());
+  });
   return mesh;
 }
 
-namespace {
-constexpr std::size_t block_size = 4096;  // elements per block handed to the writer
-}
-
-TriangulationMesh::TriangulationMesh(const Triangulation& tin, std::span<const VertexId> vertex_order,
+TriangulationMesh::TriangulationMesh(Triangulation&& tin, std::span<const VertexId> vertex_order,
                                      std::span<const double> z_of_vertex)
-    : tin_(tin),
+    : TriangulationMesh(Triangulation::into_arrays(std::move(tin)), vertex_order, z_of_vertex) {}
+
+TriangulationMesh::TriangulationMesh(Triangulation::Arrays&& arrays, std::span<const VertexId> vertex_order,
+                                     std::span<const double> z_of_vertex)
+    : points_(std::move(arrays.points)),
+      elevations_(std::move(arrays.elevations)),
       vertex_order_(vertex_order),
       z_of_vertex_(z_of_vertex),
-      index_of_vertex_(tin.vertex_slot_count(), 0),
-      triangle_count_(tin.finite_triangle_count()) {
-  for (std::size_t k = 0; k < vertex_order.size(); ++k)
-    index_of_vertex_[vertex_order[k].value()] = static_cast<std::uint32_t>(k);
-}
+      triangles_(std::move(arrays.triangles), index_of_vertices(vertex_order, points_.size()), vertex_order.size()) {}
 
 void TriangulationMesh::each_vertex_block(const std::function<void(VertexBlock)>& take) const {
-  std::array<std::array<double, 3>, block_size> block;
-  for (std::size_t first = 0; first < vertex_order_.size(); first += block_size) {
-    const std::size_t count = std::min(block_size, vertex_order_.size() - first);
-    for (std::size_t k = 0; k < count; ++k) {
-      const VertexId v = vertex_order_[first + k];
-      const Point2 p = tin_.point(v);
-      block[k] = {p.x, p.y, z_of_vertex_.empty() ? tin_.elevation(v) : z_of_vertex_[v.value()]};
+  // The vertices follow the output's order and the slots the insertion's:
+  // the reads are random, so two threads gather them.
+  using Vertices = std::vector<std::array<double, 3>>;
+  const auto fill = [&](std::size_t low, std::size_t high, Vertices& out) {
+    out.resize(high - low);
+    for (std::size_t k = low; k < high; ++k) {
+      const std::uint32_t v = vertex_order_[k].value();
+      out[k - low] = {points_[v].x, points_[v].y, z_of_vertex_.empty() ? elevations_[v] : z_of_vertex_[v]};
     }
-    take(VertexBlock(block.data(), count));
-  }
+  };
+  chunks_in_order<Vertices>(vertex_order_.size(), chunk_size, fill, [&](const Vertices& block) { take(block); });
 }
 
 void TriangulationMesh::each_triangle_block(const std::function<void(TriangleBlock)>& take) const {
-  std::array<std::array<std::uint32_t, 3>, block_size> block;
-  std::size_t count = 0;
-  const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    block[count++] = {a, b, c};
-    if (count == block_size) take(TriangleBlock(block.data(), count)), count = 0;
-  };
-  each_canonical_triangle(tin_, index_of_vertex_, vertex_order_.size(), add);
-  if (count > 0) take(TriangleBlock(block.data(), count));
+  triangles_.each_block(take);
 }
 
 void attach_point_attributes(io::Mesh& mesh, std::span<const std::size_t> input_of_vertex,

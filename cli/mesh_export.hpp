@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "canonical_triangles.hpp"
 #include "tin/triangulation.hpp"
 #include "tin_io/mesh.hpp"
 #include "tin_io/mesh_source.hpp"
@@ -18,30 +19,35 @@
 
 namespace tin::cli {
 
-io::Mesh export_mesh(const Triangulation& tin, std::span<const VertexId> vertex_order);
+// The triangulation is taken over (Triangulation::into_arrays): its
+// triangle slots are sorted into the canonical order where they lie
+// (canonical_triangles.hpp) instead of being copied.
+io::Mesh export_mesh(Triangulation&& tin, std::span<const VertexId> vertex_order);
 
-// The same mesh handed to a writer block by block from the triangulation
-// (io/mesh_source.hpp), without the copy that export_mesh makes: vertex k is
-// vertex_order[k], with elevation z_of_vertex[its slot] when z_of_vertex is
-// not empty (duplicates merged by keep-last or average); the triangles in
-// the canonical order. Holds 4 bytes per vertex slot, and while the
-// triangles are handed over, up to 8 MB and 8 bytes per triangle of a range
-// of 2^21 vertices more.
+// The same mesh handed to a writer block by block (io/mesh_source.hpp),
+// without the copy that export_mesh makes: vertex k is vertex_order[k],
+// with elevation z_of_vertex[its slot] when z_of_vertex is not empty
+// (duplicates merged by keep-last or average); the triangles in the
+// canonical order. Beside the triangulation's arrays it holds 4 bytes per
+// vertex, and while the vertices are handed over, two chunks gathered on two
+// threads. vertex_order must list every live vertex.
 class TriangulationMesh final : public io::MeshSource {
  public:
-  TriangulationMesh(const Triangulation& tin, std::span<const VertexId> vertex_order,
-                    std::span<const double> z_of_vertex);
+  TriangulationMesh(Triangulation&& tin, std::span<const VertexId> vertex_order, std::span<const double> z_of_vertex);
   std::size_t vertex_count() const override { return vertex_order_.size(); }
-  std::size_t triangle_count() const override { return triangle_count_; }
+  std::size_t triangle_count() const override { return triangles_.size(); }
   void each_vertex_block(const std::function<void(VertexBlock)>& take) const override;
   void each_triangle_block(const std::function<void(TriangleBlock)>& take) const override;
 
  private:
-  const Triangulation& tin_;
+  TriangulationMesh(Triangulation::Arrays&& arrays, std::span<const VertexId> vertex_order,
+                    std::span<const double> z_of_vertex);
+
+  std::vector<Point2> points_;
+  std::vector<double> elevations_;
   std::span<const VertexId> vertex_order_;
   std::span<const double> z_of_vertex_;
-  std::vector<std::uint32_t> index_of_vertex_;
-  std::size_t triangle_count_;
+  CanonicalTriangles triangles_;
 };
 
 // The input points' ids and descriptions (each an empty span when the input

@@ -216,14 +216,17 @@ int replay_command(const std::vector<std::string>& raw) {
     if (tin.is_live(v)) vertex_order.push_back(v);
   for (std::uint32_t v = static_cast<std::uint32_t>(base.size()); v < tin.vertex_slot_count(); ++v)
     if (tin.is_live(VertexId(v))) vertex_order.push_back(VertexId(v));
-  const io::Mesh mesh = export_mesh(tin, vertex_order);
+  // The writer takes the triangulation over; what the statistics report is read first.
+  const Statistics s = tin.statistics();
+  const std::uint64_t version = tin.version(), oldest_version = tin.oldest_version(),
+                      newest_version = tin.newest_version();
+  const io::Mesh mesh = export_mesh(std::move(tin), vertex_order);
   io::write_mesh(output, mesh.view(), format);
   const double write_s = seconds_since(write_start);
 
   std::fprintf(stderr, "tin replay: wrote %s: %zu vertices, %zu triangles\n", output.string().c_str(),
                mesh.vertices.size(), mesh.triangles.size());
   if (args.flag("stats")) {
-    const Statistics& s = tin.statistics();
     JsonWriter json(std::cout, JsonWriter::Layout::one_line);
     json.begin_object()
         .field("script", script.string())
@@ -236,9 +239,9 @@ int replay_command(const std::vector<std::string>& raw) {
         .field("redos", redos)
         .field("vertices", std::uint64_t(mesh.vertices.size()))
         .field("triangles", std::uint64_t(mesh.triangles.size()))
-        .field("version", tin.version())
-        .field("oldest_version", tin.oldest_version())
-        .field("newest_version", tin.newest_version())
+        .field("version", version)
+        .field("oldest_version", oldest_version)
+        .field("newest_version", newest_version)
         .field("insertions", s.insertions)
         .field("deletions", s.deletions)
         .field("edge_swaps", s.edge_swaps)

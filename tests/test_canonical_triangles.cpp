@@ -1,13 +1,16 @@
 // The canonical triangle order of the mesh writers (cli/canonical_triangles.hpp):
 // every finite triangle exactly once, counter-clockwise from its least output
-// index, sorted by that index and then by the next; the same list whatever
-// bounds the ranges of least indices, and for a build on one thread or two.
+// index, sorted by that index and then by the next, from slots taken over
+// from the triangulation; the same list for a build on one thread or two and
+// after edits. And the chunks the writers gather on two threads
+// (cli/chunks_in_order.hpp), handed over in order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "canonical_triangles.hpp"
+#include "chunks_in_order.hpp"
 #include "triangulation_fixtures.hpp"
 
 namespace tin {
@@ -15,47 +18,83 @@ namespace {
 
 using Triangles = std::vector<std::array<std::uint32_t, 3>>;
 
-// Output index k is input point k (the first of equal ones).
-Triangles canonical(const Triangulation& tin, const BatchResult& batch, std::size_t range) {
+// The list of `tin`, taken over; output index k is order[k].
+Triangles canonical(Triangulation&& tin, const std::vector<VertexId>& order) {
   std::vector<std::uint32_t> index(tin.vertex_slot_count(), 0);
-  std::uint32_t next = 0;
-  std::vector<bool> seen(tin.vertex_slot_count(), false);
-  for (VertexId v : batch.vertex_of_input)
-    if (!seen[v.value()]) seen[v.value()] = true, index[v.value()] = next++;
+  for (std::size_t k = 0; k < order.size(); ++k) index[order[k].value()] = std::uint32_t(k);
+  const cli::CanonicalTriangles sorted(Triangulation::into_arrays(std::move(tin)).triangles, index, order.size());
   Triangles triangles;
-  cli::each_canonical_triangle(
-      tin, index, next, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { triangles.push_back({a, b, c}); },
-      range);
+  sorted.each_block([&](cli::CanonicalTriangles::Block block) {
+    EXPECT_FALSE(block.empty());
+    EXPECT_LE(block.size(), 4096u);
+    triangles.insert(triangles.end(), block.begin(), block.end());
+  });
+  EXPECT_EQ(sorted.size(), triangles.size());
   return triangles;
 }
 
-void expect_canonical(const Triangles& triangles, const Triangulation& tin, const BatchResult& batch) {
-  ASSERT_EQ(triangles.size(), tin.finite_triangle_count());
-  for (std::size_t k = 0; k < triangles.size(); ++k) {
-    const auto& t = triangles[k];
-    ASSERT_TRUE(t[0] < t[1] && t[0] < t[2]) << "triangle " << k;
-    if (k > 0) {
-      ASSERT_LT((std::array{triangles[k - 1][0], triangles[k - 1][1]}), (std::array{t[0], t[1]})) << "triangle " << k;
-    }
+// Output index k is the k-th distinct input point.
+std::vector<VertexId> input_order(const Triangulation& tin, const BatchResult& batch) {
+  std::vector<VertexId> order;
+  std::vector<bool> seen(tin.vertex_slot_count(), false);
+  for (VertexId v : batch.vertex_of_input)
+    if (!seen[v.value()]) seen[v.value()] = true, order.push_back(v);
+  return order;
+}
+
+// The canonical list by its definition: each finite triangle rotated to
+// start from its least index, the set ordered (the second index decides
+// among triangles of one least index, so the third never does).
+Triangles expected_list(const Triangulation& tin, const std::vector<VertexId>& order) {
+  std::vector<std::uint32_t> index(tin.vertex_slot_count(), 0);
+  for (std::size_t k = 0; k < order.size(); ++k) index[order[k].value()] = std::uint32_t(k);
+  std::set<testing::Triple> rotated;
+  for (const auto& t : tin.finite_triangles()) {
+    std::array<std::uint32_t, 3> mapped{index[t[0].value()], index[t[1].value()], index[t[2].value()]};
+    std::rotate(mapped.begin(), std::min_element(mapped.begin(), mapped.end()), mapped.end());
+    rotated.insert(mapped);
   }
-  // The same triangles as the triangulation's, orientation kept.
-  std::set<testing::Triple> from_order;
-  for (const auto& t : triangles) from_order.insert(t);
-  EXPECT_EQ(from_order.size(), triangles.size());
-  // Input indices of first points are the output indices when the input has no duplicates.
-  EXPECT_EQ(from_order, testing::triangle_set(tin, batch));
+  return Triangles(rotated.begin(), rotated.end());
 }
 
-TEST(CanonicalTriangles, TheSameListWhateverTheRanges) {
-  const std::vector<Point2> points = testing::uniform_points(5000, 3);
+TEST(CanonicalTriangles, SortedWhereTheSlotsLie) {
+  for (std::size_t n : {3u, 4u, 100u, 5000u, 20000u}) {
+    const std::vector<Point2> points = testing::uniform_points(n, 3);
+    Triangulation tin;
+    const BatchResult batch = tin.insert_batch(points);
+    const std::vector<VertexId> order = input_order(tin, batch);
+    const Triangles expected = expected_list(tin, order);
+    ASSERT_EQ(expected.size(), tin.finite_triangle_count());
+    const std::set<testing::Triple> by_input = testing::triangle_set(tin, batch);
+    const Triangles triangles = canonical(std::move(tin), order);
+    EXPECT_EQ(triangles, expected) << n << " points";
+    // Without duplicates the output indices are the input's.
+    EXPECT_EQ(std::set<testing::Triple>(triangles.begin(), triangles.end()), by_input) << n << " points";
+    for (std::size_t k = 1; k < triangles.size(); ++k)
+      ASSERT_LT((std::array{triangles[k - 1][0], triangles[k - 1][1]}), (std::array{triangles[k][0], triangles[k][1]}));
+    EXPECT_EQ(tin.vertex_slot_count(), 0u);  // Taken over: left empty.
+  }
+}
+
+// After edits: dead slots and free ones among the live, removed vertices
+// without an output index, and any order of the live vertices.
+TEST(CanonicalTriangles, AfterRemovalsAndInsertions) {
+  const std::vector<Point2> points = testing::uniform_points(3000, 8);
   Triangulation tin;
-  const BatchResult batch = tin.insert_batch(points);
-  const Triangles whole = canonical(tin, batch, std::size_t(1) << 21);
-  expect_canonical(whole, tin, batch);
-  for (std::size_t range : {7u, 64u, 4999u, 5000u})
-    EXPECT_EQ(canonical(tin, batch, range), whole) << "range " << range;
+  tin.insert_batch(points);
+  for (std::uint32_t v = 0; v < 3000; v += 3) ASSERT_TRUE(tin.remove(VertexId(v)));
+  for (const Point2 p : testing::uniform_points(500, 9)) ASSERT_TRUE(tin.insert(p).inserted);
+  std::vector<VertexId> order;
+  for (std::uint32_t v = tin.vertex_slot_count(); v-- > 0;)
+    if (tin.is_live(VertexId(v))) order.push_back(VertexId(v));
+  std::mt19937_64 random(5);
+  std::shuffle(order.begin(), order.end(), random);
+  const Triangles expected = expected_list(tin, order);
+  EXPECT_EQ(canonical(std::move(tin), order), expected);
 }
 
+// A grid (cocircular everywhere) built on one thread and on two: the slots
+// differ, the list does not.
 TEST(CanonicalTriangles, GridAndHalvesGiveTheSameList) {
   std::vector<Point2> grid = testing::integer_grid(200, 200);
   std::mt19937_64 random(4);
@@ -68,10 +107,32 @@ TEST(CanonicalTriangles, GridAndHalvesGiveTheSameList) {
   Triangulation serial(one), halves(two);
   const BatchResult serial_batch = serial.insert_batch(grid), halves_batch = halves.insert_batch(grid);
   ASSERT_GT(halves.statistics().seam_points, 0u);
-  const Triangles expected = canonical(serial, serial_batch, 1000);
-  expect_canonical(expected, serial, serial_batch);
-  EXPECT_EQ(canonical(halves, halves_batch, 1000), expected);
-  EXPECT_EQ(canonical(halves, halves_batch, std::size_t(1) << 21), expected);
+  const std::vector<VertexId> serial_order = input_order(serial, serial_batch);
+  const std::vector<VertexId> halves_order = input_order(halves, halves_batch);
+  const Triangles expected = expected_list(serial, serial_order);
+  EXPECT_EQ(canonical(std::move(serial), serial_order), expected);
+  EXPECT_EQ(canonical(std::move(halves), halves_order), expected);
+}
+
+TEST(ChunksInOrder, EveryChunkOnceInOrder) {
+  for (std::size_t count : {0u, 1u, 2u, 5u, 64u, 1000u})
+    for (std::size_t chunk : {1u, 2u, 3u, 7u, 64u, 5000u}) {
+      std::vector<std::size_t> seen;
+      cli::chunks_in_order<std::vector<std::size_t>>(
+          count, chunk,
+          [](std::size_t low, std::size_t high, std::vector<std::size_t>& out) {
+            out.clear();
+            for (std::size_t k = low; k < high; ++k) out.push_back(k);
+          },
+          [&](const std::vector<std::size_t>& block) {
+            EXPECT_FALSE(block.empty());
+            EXPECT_LE(block.size(), chunk);
+            seen.insert(seen.end(), block.begin(), block.end());
+          });
+      std::vector<std::size_t> all(count);
+      for (std::size_t k = 0; k < count; ++k) all[k] = k;
+      EXPECT_EQ(seen, all) << count << " in chunks of " << chunk;
+    }
 }
 
 }  // namespace

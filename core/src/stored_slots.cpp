@@ -33,6 +33,13 @@ std::optional<Triangulation> refuse(std::string* problem, const Parts&... parts)
 
 }  // namespace
 
+Triangulation::Arrays Triangulation::into_arrays(Triangulation&& tin) {
+  Arrays arrays{std::move(tin.points_), std::move(tin.elevations_), std::move(tin.triangles_)};
+  const Options options = tin.options_;
+  tin = Triangulation(options);
+  return arrays;
+}
+
 std::optional<Triangulation> Triangulation::open_slots(Options options, std::vector<Point2> points,
                                                        std::vector<double> elevations,
                                                        std::vector<TriangleRecord> triangles,

@@ -233,6 +233,10 @@ class Triangulation {
   bool is_finite(TriangleId t) const;  // Live and without a frame vertex.
   VertexId vertex(TriangleId t, int i) const { return triangles_[t.value()].vertices[i]; }
   TriangleId neighbour(TriangleId t, int i) const { return triangles_[t.value()].neighbours[i]; }
+  // A live triangle with v as a corner (none when v is not live). From it,
+  // neighbour() across the edges at v goes round v's star, which is always
+  // closed: the frame's triangles close it at the hull.
+  TriangleId triangle_at(VertexId v) const { return vertex_triangle_[v.value()]; }
   std::size_t finite_triangle_count() const;
 
   // The finite triangles, counter-clockwise, in slot order.
@@ -278,6 +282,20 @@ class Triangulation {
     std::array<VertexId, 3> vertices;
     std::array<TriangleId, 3> neighbours;
   };
+
+  // --- Handing the arrays over ---------------------------------------------
+  // The slots of a triangulation that is no longer needed, taken over instead
+  // of copied, for a writer that reorders them where they lie: per vertex
+  // slot its point() and elevation(), per triangle slot its record (as
+  // vertex() and neighbour() give them; frame triangles and dead slots
+  // included, a dead slot holding none throughout). `tin` is left empty,
+  // with its options.
+  struct Arrays {
+    std::vector<Point2> points;
+    std::vector<double> elevations;
+    std::vector<TriangleRecord> triangles;
+  };
+  static Arrays into_arrays(Triangulation&& tin);
 
   // --- Storing and opening again -------------------------------------------
   // A store that keeps a triangulation's slots (a survey site file) opens it
