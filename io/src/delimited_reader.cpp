@@ -1,7 +1,9 @@
 #include "tin_io/delimited_reader.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <optional>
+#include <thread>
 
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
@@ -84,30 +86,109 @@ class Parser {
   PointTable run(Lines& lines, std::size_t expected_lines) {
     table_.reserve(expected_lines);
     std::string_view line;
-    bool have_layout = false;
-    while (lines.next(line)) {
-      line_ = lines.line_number();
-      if (!split(detail::strip_hash_comment(line), fields_))
-        fail("empty field: a comma must stand between two numbers");
-      if (fields_.count == 0) continue;
-      if (!have_layout) {
-        have_layout = true;
-        const bool header = choose_layout();
-        if (attributes_ == PointAttributes::skip) layout_.column[3] = layout_.column[4] = -1;
-        if (header) continue;
+    while (lines.next(line)) take_line(line, lines.line_number());
+    return finish();
+  }
+
+  // The same points from a file or stream, a block of lines at a time. Once
+  // the layout is known, a large block is split at a line feed near its
+  // middle and the second part parsed on another thread into a table of its
+  // own, appended after the first part's; the first error in the file's
+  // order is the one thrown, as on one thread.
+  PointTable run_in_blocks(detail::FileLines& lines, std::size_t expected_lines) {
+    table_.reserve(expected_lines);
+    std::optional<Parser> side;  // The second part's parser.
+    std::string_view text;
+    std::size_t first_line = lines.line_number() + 1;
+    while (lines.next_lines(text)) {
+      const std::size_t middle = text.size() < min_split_block ? std::string_view::npos : text.find('\n', text.size() / 2);
+      if (!have_layout_ || middle == std::string_view::npos) {
+        take_lines(text, first_line);
+      } else {
+        const std::string_view first = text.substr(0, middle + 1), second = text.substr(middle + 1);
+        if (!side) {
+          side.emplace(name_, spec_, attributes_);
+          side->layout_ = layout_;
+          side->have_layout_ = true;
+        }
+        side->clear_table();  // Its columns keep their memory from block to block.
+        side->table_.reserve(detail::count_lines(second));
+        const auto first_lines = static_cast<std::size_t>(std::count(first.begin(), first.end(), '\n'));
+        std::exception_ptr side_error;
+        {
+          std::jthread other([&] {
+            try {
+              side->take_lines(second, first_line + first_lines);
+            } catch (...) {
+              side_error = std::current_exception();
+            }
+          });
+          take_lines(first, first_line);  // An error here is the earlier one (and joins the other thread).
+        }
+        if (side_error) std::rethrow_exception(side_error);
+        append(side->table_);
       }
-      if (fields_.count != layout_.width) {
-        fail("expected " + std::to_string(layout_.width) + " columns like line " +
-             std::to_string(layout_.width_line) + ", found " + std::to_string(fields_.count));
-      }
-      add_point();
+      first_line = lines.line_number() + 1;
     }
-    if (table_.empty()) throw ParseError(name_, 0, "no points in input");
-    return std::move(table_);
+    return finish();
   }
 
  private:
+  // Blocks shorter than this are parsed on one thread.
+  static constexpr std::size_t min_split_block = std::size_t(1) << 16;
+
   [[noreturn]] void fail(const std::string& reason) const { throw ParseError(name_, line_, reason); }
+
+  void take_line(std::string_view line, std::size_t number) {
+    line_ = number;
+    if (!split(detail::strip_hash_comment(line), fields_)) fail("empty field: a comma must stand between two numbers");
+    if (fields_.count == 0) return;
+    if (!have_layout_) {
+      have_layout_ = true;
+      const bool header = choose_layout();
+      if (attributes_ == PointAttributes::skip) layout_.column[3] = layout_.column[4] = -1;
+      if (header) return;
+    }
+    if (fields_.count != layout_.width) {
+      fail("expected " + std::to_string(layout_.width) + " columns like line " + std::to_string(layout_.width_line) +
+           ", found " + std::to_string(fields_.count));
+    }
+    add_point();
+  }
+
+  // Whole lines (FileLines::next_lines), the first one numbered `number`.
+  void take_lines(std::string_view text, std::size_t number) {
+    while (!text.empty()) {
+      const std::size_t end = text.find('\n');
+      std::string_view line = text.substr(0, end);
+      text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      take_line(line, number++);
+    }
+  }
+
+  void clear_table() {
+    table_.x.clear();
+    table_.y.clear();
+    table_.z.clear();
+    table_.source_line.clear();
+    table_.id.clear();
+    table_.description.clear();
+  }
+
+  void append(const PointTable& more) {
+    table_.x.insert(table_.x.end(), more.x.begin(), more.x.end());
+    table_.y.insert(table_.y.end(), more.y.begin(), more.y.end());
+    table_.z.insert(table_.z.end(), more.z.begin(), more.z.end());
+    table_.source_line.insert(table_.source_line.end(), more.source_line.begin(), more.source_line.end());
+    if (layout_.column[3] >= 0) table_.id.append(more.id);
+    if (layout_.column[4] >= 0) table_.description.append(more.description);
+  }
+
+  PointTable finish() {
+    if (table_.empty()) throw ParseError(name_, 0, "no points in input");
+    return std::move(table_);
+  }
 
   bool is_header_row() const {
     for (std::size_t k = 0; k < kept_count(fields_); ++k)
@@ -231,6 +312,7 @@ class Parser {
   PointTable table_;
   Fields fields_;
   Layout layout_;
+  bool have_layout_ = false;
   std::size_t line_ = 0;
 };
 
@@ -302,7 +384,7 @@ PointTable read_delimited_points(std::istream& in, const std::string& name, cons
                                  PointAttributes attributes) {
   return detail::guard_reader(name, [&] {
     detail::FileLines lines(in, name);
-    return Parser(name, columns, attributes).run(lines, lines.estimated_lines());
+    return Parser(name, columns, attributes).run_in_blocks(lines, lines.estimated_lines());
   });
 }
 
@@ -311,7 +393,7 @@ PointTable read_delimited_points(const std::filesystem::path& path, const Column
   const std::string name = path.string();
   return detail::guard_reader(name, [&] {
     detail::FileLines lines(path);
-    return Parser(name, columns, attributes).run(lines, lines.estimated_lines());
+    return Parser(name, columns, attributes).run_in_blocks(lines, lines.estimated_lines());
   });
 }
 

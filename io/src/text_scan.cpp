@@ -173,6 +173,27 @@ bool FileLines::next(std::string_view& line) {
   return true;
 }
 
+bool FileLines::next_lines(std::string_view& text) {
+  for (;;) {
+    const std::string_view unread(buffer_.data() + begin_, end_ - begin_);
+    if (!at_start_) {
+      if (const std::size_t last = unread.rfind('\n'); last != std::string_view::npos) {
+        text = unread.substr(0, last + 1);
+        break;
+      }
+      if (eof_) {
+        if (unread.empty()) return false;
+        text = unread;
+        break;
+      }
+    }
+    refill();
+  }
+  begin_ += text.size();
+  line_number_ += static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + (text.back() != '\n');
+  return true;
+}
+
 LineReader::LineReader(std::string_view text) : rest_(text) {
   if (rest_.starts_with("\xEF\xBB\xBF")) rest_.remove_prefix(3);
 }

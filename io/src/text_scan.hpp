@@ -69,6 +69,11 @@ class FileLines {
   FileLines& operator=(const FileLines&) = delete;
 
   bool next(std::string_view& line);
+  // Instead of next(): all the whole lines read so far and not yet returned
+  // (about a block), each ended by a line feed but perhaps the last one of
+  // the input, carriage returns kept. Valid until the next call.
+  bool next_lines(std::string_view& text);
+  // The lines returned so far; the last one's 1-based number.
   std::size_t line_number() const { return line_number_; }
   // About how many lines the input has, from its size and its first block:
   // for reserving. Call before the first next().
