@@ -5,16 +5,17 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 
 #include "arguments.hpp"
 #include "command_options.hpp"
 #include "commands.hpp"
 #include "edit_script.hpp"
+#include "id_table.hpp"
 #include "json_writer.hpp"
 #include "mesh_export.hpp"
 #include "point_input_options.hpp"
@@ -46,49 +47,50 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // The vertices a user id has named over time; at most one is live at once
 // (an id removed and added again gets a new vertex; undo may revive the old).
-// One hashed lookup an edit, and no allocation per id beyond the table's
-// node: an ordered map of a million string ids costs about twenty scattered
-// string comparisons a lookup, a vector of handles per id a malloc, and
-// either costs more than the edit itself.
+// One lookup an edit in a flat table (id_table.hpp) that reads one slot for
+// a short id and allocates nothing per id: a node-based hash map reads a
+// bucket and a node (two cache misses at a million ids, a third of a
+// replay's time) and mallocs a node per id; an ordered map costs about twenty
+// scattered string comparisons a lookup.
 class IdRegistry {
  public:
+  // A name's link to its newest vertex (an index in handles_, or kNone),
+  // valid until the next entry(); and the name's entry number.
   struct Name {
-    std::uint32_t newest = kNone;  // Index in handles_ of the newest vertex of the name.
+    std::uint32_t* newest;
+    std::uint32_t entry;
   };
-  using Entry = std::unordered_map<std::string, Name>::value_type;
 
-  explicit IdRegistry(std::size_t expected_names) {
-    names_.reserve(expected_names);
-    handles_.reserve(expected_names);
+  explicit IdRegistry(std::size_t expected_names) : names_(expected_names) { handles_.reserve(expected_names); }
+  // The name `id`, made (with no vertex yet) when the id is new.
+  Name entry(std::string_view id) {
+    const auto [newest, entry] = names_.insert(id, kNone);
+    return {newest, entry};
   }
-  // The entry of `id`, made (with no vertex yet) when the id is new.
-  Entry& entry(const std::string& id) { return *names_.try_emplace(id).first; }
-  const Entry* find(const std::string& id) const {
-    const auto it = names_.find(id);
-    return it == names_.end() ? nullptr : &*it;
+  // The newest-vertex link of `id`, or null when no vertex ever had it.
+  const std::uint32_t* find(std::string_view id) const { return names_.find(id); }
+  void name(Name name, VertexId v) {
+    handles_.push_back({v, *name.newest});
+    *name.newest = static_cast<std::uint32_t>(handles_.size() - 1);
+    if (entry_of_.size() <= v.value()) entry_of_.resize(v.value() + 1, kNone);
+    entry_of_[v.value()] = name.entry;
   }
-  void name(Entry& entry, VertexId v) {
-    handles_.push_back({v, entry.second.newest});
-    entry.second.newest = static_cast<std::uint32_t>(handles_.size() - 1);
-    if (id_of_.size() <= v.value()) id_of_.resize(v.value() + 1, nullptr);
-    id_of_[v.value()] = &entry.first;  // Keys of an unordered_map stay put.
-  }
-  std::optional<VertexId> live(const Triangulation& tin, const Name& name) const {
-    for (std::uint32_t k = name.newest; k != kNone; k = handles_[k].older)
+  std::optional<VertexId> live(const Triangulation& tin, std::uint32_t newest) const {
+    for (std::uint32_t k = newest; k != kNone; k = handles_[k].older)
       if (tin.is_live(handles_[k].vertex)) return handles_[k].vertex;
     return std::nullopt;
   }
-  const std::string& id_of(VertexId v) const { return *id_of_[v.value()]; }
+  std::string id_of(VertexId v) const { return std::string(names_.key(entry_of_[v.value()])); }
 
  private:
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kNone = IdTable::kNone;
   struct Handle {
     VertexId vertex;
     std::uint32_t older;  // The name's previous vertex, or kNone.
   };
-  std::unordered_map<std::string, Name> names_;
+  IdTable names_;
   std::vector<Handle> handles_;
-  std::vector<const std::string*> id_of_;
+  std::vector<std::uint32_t> entry_of_;  // Per vertex: its name's entry number.
 };
 
 }  // namespace
@@ -150,7 +152,7 @@ int replay_command(const std::vector<std::string>& raw) {
     }
     for (std::size_t i = 0; i < base.size(); ++i)
       if (!repeated[i]) {
-        ids.name(ids.entry(base.has_ids() ? std::string(base.id[i]) : std::to_string(base.source_line[i])),
+        ids.name(ids.entry(base.has_ids() ? base.id[i] : std::to_string(base.source_line[i])),
                  batch.vertex_of_input[i]);
         base_vertices.push_back(batch.vertex_of_input[i]);
       }
@@ -162,8 +164,8 @@ int replay_command(const std::vector<std::string>& raw) {
     };
     switch (command.kind) {
       case EditCommand::Kind::add: {
-        IdRegistry::Entry& name = ids.entry(command.id);
-        if (ids.live(tin, name.second)) fail("duplicate id '" + command.id + "'");
+        const IdRegistry::Name name = ids.entry(command.id);
+        if (ids.live(tin, *name.newest)) fail("duplicate id '" + command.id + "'");
         // The insertion itself finds an existing vertex at (x, y) and then
         // changes nothing; asking find_vertex first would cost a second walk.
         const InsertResult r = tin.insert({command.x, command.y}, command.z);
@@ -173,10 +175,10 @@ int replay_command(const std::vector<std::string>& raw) {
         break;
       }
       case EditCommand::Kind::remove: {
-        const IdRegistry::Entry* name = ids.find(command.id);
-        const auto v = name ? ids.live(tin, name->second) : std::nullopt;
-        if (!v) fail(name ? "id '" + command.id + "' is not in the TIN (removed or undone)"
-                          : "unknown id '" + command.id + "'");
+        const std::uint32_t* newest = ids.find(command.id);
+        const auto v = newest ? ids.live(tin, *newest) : std::nullopt;
+        if (!v) fail(newest ? "id '" + command.id + "' is not in the TIN (removed or undone)"
+                            : "unknown id '" + command.id + "'");
         tin.remove(*v);
         ++removes;
         break;
