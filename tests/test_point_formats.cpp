@@ -377,6 +377,46 @@ TEST(PointInput, ErrorsPastTheFirstBlockNameTheirLine) {
   EXPECT_EQ(parse_error_of([&] { read_delimited_points(file); }), file.string() + expected);
 }
 
+// A large block is parsed in two parts at once (the second on another
+// thread): ids and descriptions of a CSV with a header come out in order,
+// and of two bad lines the first in the file is the one reported, whether
+// both lie in one block (either part) or the second alone is bad.
+TEST(PointInput, BlocksParsedInTwoPartsKeepOrderAndTheFirstError) {
+  TempDir dir;
+  std::string csv = "id,x,y,z,code\n";
+  for (int i = 0; i < 120000; ++i)
+    csv += "P" + std::to_string(i) + "," + std::to_string(i) + ".5," + std::to_string(i % 101) + ",1,c" +
+           std::string(i % 7, 'q') + "\n";
+  const PointTable from_file = read_delimited_points(dir.write("big.csv", csv));
+  ASSERT_EQ(from_file.size(), 120000u);
+  expect_same_table(from_file, parse_delimited_points(csv, "big.csv"));
+  EXPECT_EQ(from_file.id[119999], "P119999");
+  EXPECT_EQ(from_file.description[60000], "c" + std::string(60000 % 7, 'q'));
+
+  std::string base;
+  for (int i = 0; i < 100000; ++i) base += std::to_string(i) + " " + std::to_string(i) + " 1\n";
+  const auto line_start = [&](const std::string& text, int line) {
+    std::size_t at = 0;
+    for (int k = 1; k < line; ++k) at = text.find('\n', at) + 1;
+    return at;
+  };
+  for (const auto& [first, second] : std::vector<std::pair<int, int>>{
+           {30000, 30001}, {30000, 45000}, {52000, 70000}, {2, 99999}, {0, 81234}, {0, 47000}}) {
+    std::string text = base;
+    // The later line first, so that the earlier one's place stays put.
+    text.insert(line_start(text, second), "x y z\n");
+    if (first > 0) text.insert(line_start(text, first), "1 2\n");
+    const int reported = first > 0 ? first : second;
+    const std::string expected = ":" + std::to_string(reported) +
+                                 (first > 0 ? ": expected 3 columns like line 1, found 2" : ": 'x' is not a number");
+    const fs::path file = dir.write("bad.xyz", text);
+    std::istringstream in(text);
+    EXPECT_EQ(parse_error_of([&] { read_delimited_points(file); }), file.string() + expected);
+    EXPECT_EQ(parse_error_of([&] { read_delimited_points(in, "bad.xyz"); }), "bad.xyz" + expected);
+    EXPECT_EQ(parse_error_of([&] { parse_delimited_points(text, "bad.xyz"); }), "bad.xyz" + expected);
+  }
+}
+
 TEST(PointInput, StreamsThroughTheDispatcher) {
   std::istringstream xyz("1 2 3\n4 5 6");
   const PointTable t = read_point_stream(xyz, "standard input");
