@@ -7,6 +7,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <vector>
 #include <string>
@@ -415,6 +416,46 @@ TEST(PointInput, BlocksParsedInTwoPartsKeepOrderAndTheFirstError) {
     EXPECT_EQ(parse_error_of([&] { read_delimited_points(in, "bad.xyz"); }), "bad.xyz" + expected);
     EXPECT_EQ(parse_error_of([&] { parse_delimited_points(text, "bad.xyz"); }), "bad.xyz" + expected);
   }
+}
+
+// Plain "x y z" lines are read by a one-pass path (take_plain_numbers in
+// delimited_reader.cpp) when the layout was found automatically; columns
+// named by position go through the general path only. Random lines of
+// numbers, near-numbers and separators give the same table, or the same
+// message, both ways.
+TEST(PointInput, PlainLinesReadInOnePassAsByTheGeneralPath) {
+  const std::vector<std::string> tokens = {
+      "1", "-2.5", "1e3", "1E-3", ".5", "5.", "-0", "00012", "0", "123456789012345678901234567890",
+      "+1", "+-1", "--1", "-", ".", "0x10", "1e", "1e+", "1e999", "-1e999", "1e-400", "nan", "inf", "-inf",
+      "infinity", "NaN", "\"1\"", "'2'", "1.5.5", "12abc", "1_000", "\xd9\xa1", "1#c", "#", "1\v", "\f2"};
+  const std::vector<std::string> separators = {" ", "\t", "  ", ",", ", ", " , ", ";", " ;", ",,", "\r", "", "\v"};
+  std::mt19937_64 random(11);
+  const auto pick = [&](const std::vector<std::string>& from) { return from[random() % from.size()]; };
+  const ColumnSpec by_position3 = parse_column_spec("x,y,z"), by_position2 = parse_column_spec("x,y");
+  int fast_lines = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const bool three = trial % 2 == 0;
+    std::string line = random() % 4 == 0 ? pick(separators) : "";
+    const int fields = random() % 10 < 7 ? (three ? 3 : 2) : 1 + static_cast<int>(random() % 4);
+    for (int k = 0; k < fields; ++k) {
+      if (k > 0) line += random() % 8 == 0 ? pick(separators) : (random() % 2 ? " " : ",");
+      line += random() % 3 == 0 ? pick(tokens) : std::to_string(static_cast<int>(random() % 2001) - 1000) + "." +
+                                                     std::to_string(random() % 1000);
+    }
+    if (random() % 5 == 0) line += pick(separators);
+    if (random() % 10 == 0) line += "# note";
+    const std::string text = std::string(three ? "0 0 0" : "0 0") + "\n" + line + "\n9 9" + (three ? " 9" : "") + "\n";
+    PointTable automatic, general;
+    const std::string automatic_error = parse_error_of([&] { automatic = parse_delimited_points(text, "p.xyz"); });
+    const std::string general_error = parse_error_of(
+        [&] { general = parse_delimited_points(text, "p.xyz", three ? by_position3 : by_position2); });
+    ASSERT_EQ(automatic_error, general_error) << "line '" << line << "'";
+    if (automatic_error == "<no exception>") {
+      expect_same_table(automatic, general);
+      fast_lines += automatic.size() == 3;
+    }
+  }
+  EXPECT_GT(fast_lines, 3000);  // Many trials are good lines of numbers.
 }
 
 TEST(PointInput, StreamsThroughTheDispatcher) {

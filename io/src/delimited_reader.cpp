@@ -1,6 +1,8 @@
 #include "tin_io/delimited_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <exception>
 #include <optional>
 #include <thread>
@@ -110,6 +112,7 @@ class Parser {
           side.emplace(name_, spec_, attributes_);
           side->layout_ = layout_;
           side->have_layout_ = true;
+          side->plain_numbers_ = plain_numbers_;
         }
         side->clear_table();  // Its columns keep their memory from block to block.
         side->table_.reserve(detail::count_lines(second));
@@ -141,12 +144,16 @@ class Parser {
 
   void take_line(std::string_view line, std::size_t number) {
     line_ = number;
+    if (plain_numbers_ && take_plain_numbers(line)) return;
     if (!split(detail::strip_hash_comment(line), fields_)) fail("empty field: a comma must stand between two numbers");
     if (fields_.count == 0) return;
     if (!have_layout_) {
       have_layout_ = true;
       const bool header = choose_layout();
       if (attributes_ == PointAttributes::skip) layout_.column[3] = layout_.column[4] = -1;
+      plain_numbers_ = spec_.form == ColumnSpec::Form::automatic && layout_.column[0] == 0 &&
+                       layout_.column[1] == 1 && layout_.column[2] == (layout_.width == 3 ? 2 : -1) &&
+                       layout_.column[3] < 0 && layout_.column[4] < 0 && (layout_.width == 2 || layout_.width == 3);
       if (header) return;
     }
     if (fields_.count != layout_.width) {
@@ -154,6 +161,42 @@ class Parser {
            ", found " + std::to_string(fields_.count));
     }
     add_point();
+  }
+
+  // The line of a plain XYZ file, two or three numbers x y [z] and nothing
+  // else, read in one pass: each number where it starts, then its separator
+  // (blanks holding at most one ',' or ';'). False, having added nothing,
+  // at anything else (a quote, a '+' sign, a comment, an empty field, NaN or
+  // infinity, a number out of range, a field more or less, any other byte),
+  // which the general path then reads, with its message if the line is bad.
+  // What this accepts the general path reads the same: a field ends at a
+  // blank or a delimiter, from_chars reads no further, and the separator
+  // is then required, so the number read is the whole field.
+  bool take_plain_numbers(std::string_view line) {
+    const char* at = line.data();
+    const char* const end = at + line.size();
+    while (at != end && detail::is_blank(*at)) ++at;
+    std::array<double, 3> xyz = {0.0, 0.0, 0.0};
+    for (std::size_t k = 0; k < layout_.width; ++k) {
+      const auto [after, error] = std::from_chars(at, end, xyz[k], std::chars_format::general);
+      if (error != std::errc{} || !std::isfinite(xyz[k])) return false;
+      const char* next = after;
+      while (next != end && detail::is_blank(*next)) ++next;
+      const bool delimiter = next != end && detail::FieldCursor::is_delimiter(*next);
+      if (delimiter)
+        for (++next; next != end && detail::is_blank(*next);) ++next;
+      if (k + 1 == layout_.width) {
+        if (next != end || delimiter) return false;
+      } else if (next == after || next == end) {
+        return false;
+      }
+      at = next;
+    }
+    table_.x.push_back(xyz[0]);
+    table_.y.push_back(xyz[1]);
+    table_.z.push_back(xyz[2]);
+    table_.source_line.push_back(line_);
+    return true;
   }
 
   // Whole lines (FileLines::next_lines), the first one numbered `number`.
@@ -313,6 +356,7 @@ class Parser {
   Fields fields_;
   Layout layout_;
   bool have_layout_ = false;
+  bool plain_numbers_ = false;  // The layout is x y [z] by position: take_plain_numbers() may read a line.
   std::size_t line_ = 0;
 };
 
