@@ -356,7 +356,7 @@ class Parser {
   Fields fields_;
   Layout layout_;
   bool have_layout_ = false;
-  bool plain_numbers_ = false;  // The layout is x y [z] by position: take_plain_numbers() may read a line.
+  bool plain_numbers_ = false;  // The layout found is x y [z], nothing else: take_plain_numbers() may read a line.
   std::size_t line_ = 0;
 };
 
