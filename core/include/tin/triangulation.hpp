@@ -233,10 +233,6 @@ class Triangulation {
   bool is_finite(TriangleId t) const;  // Live and without a frame vertex.
   VertexId vertex(TriangleId t, int i) const { return triangles_[t.value()].vertices[i]; }
   TriangleId neighbour(TriangleId t, int i) const { return triangles_[t.value()].neighbours[i]; }
-  // A live triangle with v as a corner (none when v is not live). From it,
-  // neighbour() across the edges at v goes round v's star, which is always
-  // closed: the frame's triangles close it at the hull.
-  TriangleId triangle_at(VertexId v) const { return vertex_triangle_[v.value()]; }
   std::size_t finite_triangle_count() const;
 
   // The finite triangles, counter-clockwise, in slot order.
