@@ -9,6 +9,7 @@
 
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
+#include "tin_io/point_input.hpp"
 
 namespace tin::io {
 namespace {
@@ -114,9 +115,9 @@ class Parser {
           side->have_layout_ = true;
           side->plain_numbers_ = plain_numbers_;
         }
-        side->clear_table();  // Its columns keep their memory from block to block.
-        side->table_.reserve(detail::count_lines(second));
         const auto first_lines = static_cast<std::size_t>(std::count(first.begin(), first.end(), '\n'));
+        side->clear_table();  // Its columns keep their memory from block to block.
+        side->table_.reserve(lines.line_number() + 1 - first_line - first_lines);  // The second part's lines.
         std::exception_ptr side_error;
         {
           std::jthread other([&] {
@@ -129,7 +130,7 @@ class Parser {
           take_lines(first, first_line);  // An error here is the earlier one (and joins the other thread).
         }
         if (side_error) std::rethrow_exception(side_error);
-        append(side->table_);
+        append_points(table_, side->table_);
       }
       first_line = lines.line_number() + 1;
     }
@@ -217,15 +218,6 @@ class Parser {
     table_.source_line.clear();
     table_.id.clear();
     table_.description.clear();
-  }
-
-  void append(const PointTable& more) {
-    table_.x.insert(table_.x.end(), more.x.begin(), more.x.end());
-    table_.y.insert(table_.y.end(), more.y.begin(), more.y.end());
-    table_.z.insert(table_.z.end(), more.z.begin(), more.z.end());
-    table_.source_line.insert(table_.source_line.end(), more.source_line.begin(), more.source_line.end());
-    if (layout_.column[3] >= 0) table_.id.append(more.id);
-    if (layout_.column[4] >= 0) table_.description.append(more.description);
   }
 
   PointTable finish() {

@@ -89,7 +89,7 @@ PointTable read_point_stream(std::istream& in, const std::string& name, const Po
                    std::string(point_format_name(format)) + " input cannot be read from a stream: GDAL opens files by name");
 }
 
-void append_points(PointTable& table, PointTable&& more) {
+void append_points(PointTable& table, const PointTable& more) {
   const std::size_t before = table.size(), added = more.size();
   append_column(table.id, before, more.id, added);
   append_column(table.description, before, more.description, added);
@@ -97,7 +97,7 @@ void append_points(PointTable& table, PointTable&& more) {
   table.y.insert(table.y.end(), more.y.begin(), more.y.end());
   table.z.insert(table.z.end(), more.z.begin(), more.z.end());
   table.source_line.insert(table.source_line.end(), more.source_line.begin(), more.source_line.end());
-  if (table.crs_wkt.empty()) table.crs_wkt = std::move(more.crs_wkt);
+  if (table.crs_wkt.empty()) table.crs_wkt = more.crs_wkt;
 }
 
 }  // namespace tin::io

@@ -49,6 +49,6 @@ PointTable read_point_stream(std::istream& in, const std::string& name_for_error
 // Appends `more` to `table` column by column. A column that only one side
 // has (ids, descriptions) is filled with empty strings on the other; the CRS
 // is the first non-empty one.
-void append_points(PointTable& table, PointTable&& more);
+void append_points(PointTable& table, const PointTable& more);
 
 }  // namespace tin::io
