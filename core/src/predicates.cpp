@@ -36,6 +36,7 @@
 #include <cstdint>
 
 #include "expansion.hpp"
+#include "error_bounds.hpp"
 
 namespace tin {
 namespace {
@@ -45,42 +46,7 @@ using detail::fast_expansion_sum;
 using detail::scale_expansion;
 using detail::two_by_two;
 using detail::two_diff_tail;
-
-// ---------------------------------------------------------------------------
-// Error bounds. epsilon is half an ulp of 1 for binary64; the constants are
-// the bounds derived in the paper (section 4) for the stages of each
-// predicate, with their second-order terms. All are exact in binary64.
-constexpr double kEpsilon = 0x1p-53;
-constexpr double kResultErrBound = (3.0 + 8.0 * kEpsilon) * kEpsilon;
-constexpr double kCcwErrBoundA = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kCcwErrBoundB = (2.0 + 12.0 * kEpsilon) * kEpsilon;
-constexpr double kCcwErrBoundC = (9.0 + 64.0 * kEpsilon) * kEpsilon * kEpsilon;
-constexpr double kIccErrBoundA = (10.0 + 96.0 * kEpsilon) * kEpsilon;
-constexpr double kIccErrBoundB = (4.0 + 48.0 * kEpsilon) * kEpsilon;
-constexpr double kIccErrBoundC = (44.0 + 576.0 * kEpsilon) * kEpsilon * kEpsilon;
-
-// ---------------------------------------------------------------------------
-// Range guards.
-//
-// Stage A: the bounds treat every rounding as relative, which fails once a
-// product is subnormal. Overflow needs no guard (an inf or NaN anywhere makes
-// the bound inf or NaN, and the strict comparison fails), but a tiny nonzero
-// coordinate difference is caught here. For orient2d, differences of at least
-// 2^-450 keep every product and the bound itself above 2^-1000. For incircle,
-// differences of at least 2^-240 keep the squares and cross products above
-// 2^-480, their nonzero differences above 2^-532 (they are multiples of that),
-// the degree-4 terms above 2^-1012 and the bound above 2^-1010.
-constexpr double kOrientTinyDifference = 0x1p-450;
-constexpr double kIncircleTinyDifference = 0x1p-240;
-
-// 0 < |difference| < limit, in one unsigned comparison on the bit patterns
-// with the sign bit shifted out (positive doubles order like their bits;
-// zero wraps to the maximum and NaN is above every finite limit). It is on
-// the hot path, so it avoids the branches that two float comparisons become.
-inline bool tiny(double difference, double limit) {
-  const std::uint64_t magnitude = std::bit_cast<std::uint64_t>(difference) << 1;
-  return magnitude - 1 < (std::bit_cast<std::uint64_t>(limit) << 1) - 1;
-}
+using namespace detail::error_bounds;
 
 // Stages B-D: if every coordinate is zero or has magnitude in [2^-k, 2^k],
 // every coordinate is a multiple of 2^-(k+52), so every exact intermediate

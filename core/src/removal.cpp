@@ -275,13 +275,12 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   // reverted and so need not see the steps. Ears need the in-circle test
   // with a frame vertex as the fourth point only against a finite circle
   // (where it is always outside), so at most one frame vertex.
-  constexpr std::size_t kMaxEarDegree = 10;
   const std::size_t frames = gamma.size() - scratch.finite.size();
   const bool in_place = (!dag_ || !dag_follows) && options_.removal == RemovalMethod::automatic;
   if (in_place && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();
     ++stats_.ear_removals;
-  } else if (in_place && gamma.size() <= kMaxEarDegree && frames <= 1 && star_delaunay_by_ears(p)) {
+  } else if (in_place && gamma.size() <= static_cast<std::size_t>(kMaxEarDegree) && frames <= 1 && star_delaunay_by_ears(p)) {
     ++stats_.ear_removals;
   } else {
     star_delaunay_by_insertion();

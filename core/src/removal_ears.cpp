@@ -2,11 +2,14 @@
 // Delaunay triangulation of the star polygon Gamma of a removed vertex, found
 // among Gamma's own vertices with the exact, perturbed predicates, as cells
 // (triangles of positions in gamma) for UnSwap's plan.
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
 
 #include "frame_predicates.hpp"
+#include "plane_height.hpp"
 #include "removal_scratch.hpp"
 #include "tin/triangulation.hpp"
 
@@ -66,110 +69,150 @@ void Triangulation::star_delaunay_of_quad() {
 // vertices inside the polygon is one of them. Such an ear always exists while
 // four or more vertices remain (a triangulated polygon has two ears), so the
 // search ends with D_Gamma; the last four finite vertices take one in-circle
-// test (splits_at_first). Allocation-free once the buffers have grown.
+// test (splits_at_first). Allocation-free: Gamma has at most kMaxEarDegree
+// vertices here, and everything but the cells lives on the stack.
 //
 // The candidates are tried in the order of Devillers' priority ("On deletion
-// in Delaunay triangulations", where the ear of largest power of p with
-// respect to its circle is shown to be Delaunay; lifted to the paraboloid,
-// the ear whose plane passes lowest over p). The priority is only estimated,
-// in floating point, and decides nothing: each candidate still passes the
-// exact tests, so a wrong estimate (a tie on a grid) costs a rejected
-// candidate, never a wrong cell. Usually the first candidate is an ear, which
-// spares most of the rejected ones of a plain search around the polygon.
+// in Delaunay triangulations": of the polygon's convex ears, the one of
+// largest power of p with respect to its circle is Delaunay; lifted to the
+// paraboloid, the ear whose plane passes lowest over p). The priority is
+// estimated in floating point with proven bounds (plane_height.hpp). When the
+// bounds prove the candidate lowest it is cut untested: by the lemma it is a
+// cell, and the exact ranks agree with the perturbed ones, which only break
+// exact ties. When they prove nothing (a tie on a grid, cocircular points, a
+// frame vertex in Gamma) the candidate passes the exact tests or is
+// rejected, and the next is tried: a wrong estimate costs a rejection, never
+// a wrong cell.
 bool Triangulation::star_delaunay_by_ears(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
   const std::vector<VertexId>& gamma = scratch.gamma;
   const int k = static_cast<int>(gamma.size());
+  assert(k <= kMaxEarDegree);
   const FramePredicates predicates(points_);
-  auto& polygon = scratch.polygon;
-  polygon.resize(gamma.size());
-  for (int i = 0; i < k; ++i) polygon[i] = i;
   scratch.cells.clear();
-  scratch.cell_right_of.assign(gamma.size() * gamma.size(), -1);
-  auto add_cell = [&](int a, int b, int c) {
+
+  // The remaining polygon, as positions in gamma; and for the polygon edge
+  // from each position to the next, the cell already on its inner side (and
+  // that cell's corner opposite it), or -1 on an edge of Gamma.
+  struct Side {
+    int cell = -1, corner = -1;
+  };
+  std::array<int, kMaxEarDegree> polygon;
+  std::array<Side, kMaxEarDegree> inner;
+  int m = k;
+  for (int i = 0; i < k; ++i) polygon[i] = i;
+  // A cell (a, b, c) whose edges a-b and b-c are edges of the polygon; its
+  // edge c-a is one too when `closes` (the last triangle), else it is the
+  // diagonal that the polygon now runs along from a to c.
+  auto add_cell = [&](int a, int b, int c, bool closes) {
     const int cell = static_cast<int>(scratch.cells.size());
     scratch.cells.push_back({{a, b, c}, {-1, -1, -1}});
-    scratch.cell_right_of[a * k + b] = scratch.cell_right_of[b * k + c] = scratch.cell_right_of[c * k + a] = cell;
+    auto join = [&](int from, int corner) {  // The polygon edge from `from`, opposite `corner` of the cell.
+      const Side side = inner[from];
+      scratch.cells[cell].across[corner] = side.cell;
+      if (side.cell >= 0) scratch.cells[side.cell].across[side.corner] = cell;
+    };
+    join(a, 2);
+    join(b, 0);
+    if (closes)
+      join(c, 1);
+    else
+      inner[a] = {cell, 1};
   };
 
-  // -power(p, circle(a, b, c)) up to a positive factor: the in-circle
-  // determinant of p over the orientation; +infinity (tried last) for an ear
-  // with a frame vertex or one that does not seem to turn left.
+  // Gamma's finite vertices relative to p, and each ear's priority (by the
+  // position of its middle vertex): +infinity, tried last, for an ear with a
+  // frame vertex or one that does not seem to turn left.
   constexpr double kLast = std::numeric_limits<double>::infinity();
   const Point2 centre = points_[p.value()];
-  auto estimate = [&](int a, int b, int c) {
-    if (is_frame(gamma[a]) || is_frame(gamma[b]) || is_frame(gamma[c])) return kLast;
-    const Point2 &pa = points_[gamma[a].value()], &pb = points_[gamma[b].value()], &pc = points_[gamma[c].value()];
-    const double turn = (pb.x - pa.x) * (pc.y - pa.y) - (pb.y - pa.y) * (pc.x - pa.x);
-    const double adx = pa.x - centre.x, ady = pa.y - centre.y, bdx = pb.x - centre.x, bdy = pb.y - centre.y;
-    const double cdx = pc.x - centre.x, cdy = pc.y - centre.y;
-    const double circle = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
-                          (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
-                          (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
-    const double estimate = circle / turn;
-    return turn > 0 && std::isfinite(estimate) ? estimate : kLast;
-  };
-  auto& priority = scratch.priority;  // By position in gamma, for the ear at it.
-  priority.resize(gamma.size());
-  for (int i = 0; i < k; ++i) priority[i] = estimate((i + k - 1) % k, i, (i + 1) % k);
-  auto& tried = scratch.tried;  // By position: rejected since the last cut.
-  tried.assign(gamma.size(), 0);
-
-  while (polygon.size() > 3) {
-    const std::size_t m = polygon.size();
-    if (m == 4 && !is_frame(gamma[polygon[0]]) && !is_frame(gamma[polygon[1]]) && !is_frame(gamma[polygon[2]]) &&
-        !is_frame(gamma[polygon[3]])) {
-      const int q0 = polygon[0], q1 = polygon[1], q2 = polygon[2], q3 = polygon[3];
-      if (splits_at_first(predicates, gamma[q0], gamma[q1], gamma[q2], gamma[q3])) {
-        add_cell(q0, q1, q2);
-        add_cell(q2, q3, q0);
-      } else {
-        add_cell(q1, q2, q3);
-        add_cell(q3, q0, q1);
-      }
-      polygon.clear();
-      break;
-    }
-    bool cut = false;
-    while (!cut) {
-      std::size_t j = m;  // The untried candidate of the smallest estimate.
-      for (std::size_t i = 0; i < m; ++i)
-        if (!tried[polygon[i]] && (j == m || priority[polygon[i]] < priority[polygon[j]])) j = i;
-      if (j == m) return false;  // Not reached (see above); the paper's way then decides.
-      const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
-      tried[b] = 1;
-      if (predicates.orient(gamma[a], gamma[b], gamma[c]) != Sign::positive) continue;
-      // The other vertices, nearest the ear first (from both sides): a
-      // vertex in its circle is most often one next to it.
-      bool empty = true;
-      for (std::size_t low = j + 2, high = j + m - 2; low <= high && empty; ++low, --high) {
-        for (const std::size_t at : {low, high}) {
-          const int d = polygon[at % m];
-          // A frame vertex lies in no finite circle, and with at most one frame
-          // vertex in Gamma an ear tested against one is finite.
-          if (!is_frame(gamma[d]) &&
-              predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive) {
-            empty = false;
-            break;
-          }
-          if (low == high) break;
-        }
-      }
-      if (!empty) continue;
-      add_cell(a, b, c);
-      polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(j));
-      // Only the ears at a and c changed; every other one is worth a new try.
-      const std::size_t n = m - 1, at_a = (j + n - 1) % n, at_c = j % n;
-      priority[a] = estimate(polygon[(at_a + n - 1) % n], a, c);
-      priority[c] = estimate(a, c, polygon[(at_c + 1) % n]);
-      for (int q : polygon) tried[q] = 0;
-      cut = true;
-    }
+  std::array<RelativePoint, kMaxEarDegree> relative;
+  std::array<double, kMaxEarDegree> priority, priority_low, priority_high;
+  bool finite = true;  // No frame vertex in Gamma.
+  for (int i = 0; i < k; ++i) {
+    if (is_frame(gamma[i]))
+      finite = false;
+    else
+      relative[i] = relative_to(points_[gamma[i].value()], centre);
   }
-  if (polygon.size() == 3) add_cell(polygon[0], polygon[1], polygon[2]);
-  for (auto& cell : scratch.cells)
-    for (int i = 0; i < 3; ++i)
-      cell.across[i] = scratch.cell_right_of[cell.corner[(i + 2) % 3] * k + cell.corner[(i + 1) % 3]];
+  auto estimate = [&](int a, int b, int c) {
+    if (is_frame(gamma[a]) || is_frame(gamma[b]) || is_frame(gamma[c])) {
+      priority[b] = kLast;
+      return;
+    }
+    const PlaneHeight height = plane_height_over(points_[gamma[a].value()], points_[gamma[b].value()],
+                                                 points_[gamma[c].value()], relative[a], relative[b], relative[c]);
+    priority[b] = height.estimate;
+    priority_low[b] = height.low;
+    priority_high[b] = height.high;
+  };
+  for (int i = 0; i < k; ++i) estimate((i + k - 1) % k, i, (i + 1) % k);
+
+  // Whether the ear at polygon[j] provably has the lowest plane over p of
+  // all the polygon's convex ears (a Gamma with a frame vertex has ears with
+  // no plane to compare).
+  auto proven_lowest = [&](int j) {
+    if (!finite) return false;
+    const double high = priority_high[polygon[j]];
+    for (int i = 0; i < m; ++i)
+      if (i != j && !(high < priority_low[polygon[i]])) return false;
+    return true;
+  };
+  // The exact test: the ear at polygon[j] turns left and no other remaining
+  // vertex lies in its circle. The others are tried nearest the ear first
+  // (from both sides): a vertex in its circle is most often one next to it.
+  auto ear_is_delaunay = [&](int j) {
+    const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
+    if (predicates.orient(gamma[a], gamma[b], gamma[c]) != Sign::positive) return false;
+    for (int low = j + 2, high = j + m - 2; low <= high; ++low, --high) {
+      for (const int at : {low, high}) {
+        const int d = polygon[at % m];
+        // A frame vertex lies in no finite circle, and with at most one frame
+        // vertex in Gamma an ear tested against one is finite.
+        if (!is_frame(gamma[d]) &&
+            predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive)
+          return false;
+        if (low == high) break;
+      }
+    }
+    return true;
+  };
+
+  std::array<bool, kMaxEarDegree> tried{};  // By position: rejected since the last cut.
+  while (m > 3) {
+    const int q0 = polygon[0], q1 = polygon[1], q2 = polygon[2], q3 = polygon[3];
+    if (m == 4 && !is_frame(gamma[q0]) && !is_frame(gamma[q1]) && !is_frame(gamma[q2]) && !is_frame(gamma[q3])) {
+      if (splits_at_first(predicates, gamma[q0], gamma[q1], gamma[q2], gamma[q3])) {
+        add_cell(q0, q1, q2, false);
+        add_cell(q2, q3, q0, true);
+      } else {
+        add_cell(q1, q2, q3, false);
+        add_cell(q3, q0, q1, true);
+      }
+      return true;
+    }
+    int j = m;  // The untried candidate of the smallest estimate.
+    for (int i = 0; i < m; ++i)
+      if (!tried[polygon[i]] && (j == m || priority[polygon[i]] < priority[polygon[j]])) j = i;
+    if (j == m) return false;  // Not reached (see above); the paper's way then decides.
+    const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
+    const bool proven = proven_lowest(j);
+    assert(!proven || ear_is_delaunay(j));
+    if (!proven && !ear_is_delaunay(j)) {
+      tried[b] = true;
+      continue;
+    }
+    add_cell(a, b, c, false);
+    std::copy(polygon.begin() + j + 1, polygon.begin() + m, polygon.begin() + j);
+    --m;
+    // Only the ears at a and c changed (four finite vertices left take the
+    // one test above instead); every other ear is worth a new try.
+    tried.fill(false);
+    if (m == 4 && finite) continue;
+    const int at_a = (j + m - 1) % m, at_c = j % m;
+    estimate(polygon[(at_a + m - 1) % m], a, c);
+    estimate(a, c, polygon[(at_c + 1) % m]);
+  }
+  add_cell(polygon[0], polygon[1], polygon[2], true);
   return true;
 }
 

@@ -11,6 +11,10 @@
 
 namespace tin {
 
+// The largest Gamma whose D_Gamma is found by ears (removal_ears.cpp); a
+// larger one, rare, is left to the paper's scratch triangulation.
+inline constexpr int kMaxEarDegree = 10;
+
 struct Triangulation::RemovalScratch {
   // Gamma: the removed vertex's neighbours counter-clockwise; gamma[i] starts
   // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]), whose neighbour
@@ -35,13 +39,6 @@ struct Triangulation::RemovalScratch {
     std::array<int, 3> across;
   };
   std::vector<Cell> cells;
-  std::vector<int> cell_right_of;  // gamma.size()^2: the cell whose boundary runs from position a to b.
-
-  // Ears (star_delaunay_by_ears): the remaining polygon, each ear's
-  // estimated priority, and the candidates rejected since the last cut.
-  std::vector<int> polygon;
-  std::vector<double> priority;
-  std::vector<char> tried;
 
   // The paper's scratch triangulation (star_delaunay_by_insertion).
   std::unique_ptr<Triangulation> star;
