@@ -1,5 +1,5 @@
 // A hash table from the point ids of an edit script (`tin replay`) to one
-// 32-bit value each, laid out for a million ids looked up once an edit.
+// small value each, laid out for a million ids looked up once an edit.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -17,11 +18,14 @@ namespace tin::cli {
 // Open addressing with linear probing over 32-byte slots, at most three
 // quarters full (two slots a cache line: the next probe is mostly there).
 // A slot holds the value, the id's entry number and length, and its first
-// 20 bytes, so that a lookup of a short id (survey point numbers and names
-// are) reads one slot, where a node-based map reads a bucket and then a
+// bytes (20 beside a 4-byte value, 16 beside an 8-byte one), so that a
+// lookup of a short id (survey point numbers and names are) reads one slot, where a node-based map reads a bucket and then a
 // node. Every id is also kept once in an arena in the order ids were made,
 // for key(); the arena serves the comparison of longer ids and the rehash.
+template <class Value>
 class IdTable {
+  static_assert(sizeof(Value) <= 8 && std::is_trivially_copyable_v<Value>);
+
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
@@ -36,15 +40,18 @@ class IdTable {
 
   // The value of `id`, or null when the table has not got it. Valid until
   // the next insert().
-  std::uint32_t* find(std::string_view id) {
+  Value* find(std::string_view id) {
     const std::size_t at = probe(id, hash(id));
     return slots_[at].entry == kNone ? nullptr : &slots_[at].value;
   }
-  const std::uint32_t* find(std::string_view id) const { return const_cast<IdTable*>(this)->find(id); }
+  const Value* find(std::string_view id) const { return const_cast<IdTable*>(this)->find(id); }
+
+  // A hint that `id` will be looked up soon: its first slot is fetched.
+  void prefetch(std::string_view id) const { __builtin_prefetch(&slots_[hash(id) & (slots_.size() - 1)]); }
 
   // The value of `id`, made `value` when the id is new; and the id's entry
   // number (0, 1, ... in the order ids were made). Valid until the next insert().
-  std::pair<std::uint32_t*, std::uint32_t> insert(std::string_view id, std::uint32_t value) {
+  std::pair<Value*, std::uint32_t> insert(std::string_view id, Value value) {
     const std::size_t h = hash(id);
     std::size_t at = probe(id, h);
     if (slots_[at].entry == kNone) {
@@ -71,10 +78,10 @@ class IdTable {
 
  private:
   struct Slot {
-    std::uint32_t value = 0;
+    Value value{};
     std::uint32_t entry = kNone;  // kNone: an empty slot.
     std::uint32_t length = 0;
-    std::array<char, 20> head{};  // The id's first bytes, zeros after its end.
+    std::array<char, 24 - (sizeof(Value) <= 4 ? 4 : 8)> head{};  // The id's first bytes, zeros after its end.
   };
   static_assert(sizeof(Slot) == 32);
 

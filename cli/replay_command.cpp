@@ -51,44 +51,57 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // a short id and allocates nothing per id: a node-based hash map reads a
 // bucket and a node (two cache misses at a million ids, a third of a
 // replay's time) and mallocs a node per id; an ordered map costs about twenty
-// scattered string comparisons a lookup.
+// scattered string comparisons a lookup. The slot holds the name's newest
+// vertex too, so that the usual lookup (that vertex is the live one) reads
+// no chain of handles.
 class IdRegistry {
  public:
-  // A name's link to its newest vertex (an index in handles_, or kNone),
-  // valid until the next entry(); and the name's entry number.
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  // A name's newest vertex and its index in handles_ (kNone for both when
+  // no vertex had the name yet).
+  struct Newest {
+    std::uint32_t handle = kNone;
+    VertexId vertex = VertexId::none();
+  };
+  // A name's link to its newest vertex, valid until the next entry(); and
+  // the name's entry number.
   struct Name {
-    std::uint32_t* newest;
+    Newest* newest;
     std::uint32_t entry;
   };
 
   explicit IdRegistry(std::size_t expected_names) : names_(expected_names) { handles_.reserve(expected_names); }
   // The name `id`, made (with no vertex yet) when the id is new.
   Name entry(std::string_view id) {
-    const auto [newest, entry] = names_.insert(id, kNone);
+    const auto [newest, entry] = names_.insert(id, Newest{});
     return {newest, entry};
   }
   // The newest-vertex link of `id`, or null when no vertex ever had it.
-  const std::uint32_t* find(std::string_view id) const { return names_.find(id); }
+  const Newest* find(std::string_view id) const { return names_.find(id); }
+  // A hint that `id` will be looked up soon.
+  void prefetch(std::string_view id) const { names_.prefetch(id); }
   void name(Name name, VertexId v) {
-    handles_.push_back({v, *name.newest});
-    *name.newest = static_cast<std::uint32_t>(handles_.size() - 1);
+    handles_.push_back({v, name.newest->handle});
+    *name.newest = {static_cast<std::uint32_t>(handles_.size() - 1), v};
     if (entry_of_.size() <= v.value()) entry_of_.resize(v.value() + 1, kNone);
     entry_of_[v.value()] = name.entry;
   }
-  std::optional<VertexId> live(const Triangulation& tin, std::uint32_t newest) const {
-    for (std::uint32_t k = newest; k != kNone; k = handles_[k].older)
+  // The name's live vertex, if one of its vertices is live.
+  std::optional<VertexId> live(const Triangulation& tin, const Newest& newest) const {
+    if (newest.handle == kNone) return std::nullopt;
+    if (tin.is_live(newest.vertex)) return newest.vertex;
+    for (std::uint32_t k = handles_[newest.handle].older; k != kNone; k = handles_[k].older)
       if (tin.is_live(handles_[k].vertex)) return handles_[k].vertex;
     return std::nullopt;
   }
   std::string id_of(VertexId v) const { return std::string(names_.key(entry_of_[v.value()])); }
 
  private:
-  static constexpr std::uint32_t kNone = IdTable::kNone;
   struct Handle {
     VertexId vertex;
     std::uint32_t older;  // The name's previous vertex, or kNone.
   };
-  IdTable names_;
+  IdTable<Newest> names_;
   std::vector<Handle> handles_;
   std::vector<std::uint32_t> entry_of_;  // Per vertex: its name's entry number.
 };
@@ -158,7 +171,10 @@ int replay_command(const std::vector<std::string>& raw) {
       }
   }
   std::uint64_t adds = 0, removes = 0, undos = 0, redos = 0;
-  for (const EditCommand& command : commands) {
+  constexpr std::size_t kIdAhead = 6;
+  for (std::size_t at = 0; at < commands.size(); ++at) {
+    const EditCommand& command = commands[at];
+    if (at + kIdAhead < commands.size() && !commands[at + kIdAhead].id.empty()) ids.prefetch(commands[at + kIdAhead].id);
     auto fail = [&](const std::string& reason) {
       throw io::ParseError(script.string(), command.line, reason + " in '" + command.text + "'");
     };
@@ -175,7 +191,7 @@ int replay_command(const std::vector<std::string>& raw) {
         break;
       }
       case EditCommand::Kind::remove: {
-        const std::uint32_t* newest = ids.find(command.id);
+        const IdRegistry::Newest* newest = ids.find(command.id);
         const auto v = newest ? ids.live(tin, *newest) : std::nullopt;
         if (!v) fail(newest ? "id '" + command.id + "' is not in the TIN (removed or undone)"
                             : "unknown id '" + command.id + "'");

@@ -191,6 +191,23 @@ TEST_F(Cli, ReplayAppliesAddRemoveUndoRedo) {
   EXPECT_NE(r.out.find("\"version\": 6"), std::string::npos);
 }
 
+// An id removed and added again names a new vertex; undoing the second add
+// and the removal brings the first vertex back, and the id names it again:
+// its newest vertex is not live, an older one is.
+TEST_F(Cli, ReplayFindsAnIdsOlderVertexBroughtBackByUndo) {
+  const fs::path script = file("again.txt",
+                               "add A 0 0 10\nadd B 10 0 11\nadd C 0 10 12\nadd D 10 10 13\n"
+                               "remove A\nadd A 4 4 14\nundo 2\nadd E 6 6 15\nremove A\n");
+  const fs::path output = dir_ / "again.off";
+  const Outcome r = run("replay " + script.string() + " -o " + output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const tin::io::Mesh mesh = tin::io::read_mesh(output);
+  // B, C, D and E remain: the A at (0, 0) was brought back, then removed.
+  ASSERT_EQ(mesh.vertices.size(), 4u);
+  EXPECT_EQ(mesh.vertices[0], (std::array<double, 3>{10, 0, 11}));
+  EXPECT_EQ(mesh.vertices[3], (std::array<double, 3>{6, 6, 15}));
+}
+
 TEST_F(Cli, ReplayErrorsNameTheLineAndWriteNothing) {
   const fs::path output = dir_ / "out.off";
   struct Case {
