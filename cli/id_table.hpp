@@ -34,6 +34,7 @@ class IdTable {
     while (3 * slots < 4 * expected_ids) slots *= 2;
     slots_.assign(slots, Slot{});
     key_end_.reserve(expected_ids);
+    keys_.reserve(8 * expected_ids);  // Survey point ids are short; a longer one grows the arena once or twice.
   }
 
   std::size_t size() const { return key_end_.size(); }

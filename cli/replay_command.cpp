@@ -151,7 +151,10 @@ int replay_command(const std::vector<std::string>& raw) {
 
   const auto replay_start = Clock::now();
   Triangulation tin(options);
-  IdRegistry ids(base.size() + commands.size());
+  // Names come from the base points and the adds (a removal names no new id).
+  std::size_t adds_in_script = 0;
+  for (const EditCommand& command : commands) adds_in_script += command.kind == EditCommand::Kind::add;
+  IdRegistry ids(base.size() + adds_in_script);
   std::vector<VertexId> base_vertices;  // In file order, for the output.
   if (!base.empty()) {
     std::vector<Point2> xy(base.size());
