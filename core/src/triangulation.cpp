@@ -146,14 +146,29 @@ void Triangulation::end_update(std::size_t requests, bool new_version) {
   if (options_.record_changes) {
     // A pre-existing slot is destroyed at most once (a reused slot carries this
     // update's number); a slot may be made more than once, so keep its latest
-    // triangle if that one is alive and finite.
-    last_update_.removed = destroyed_in_update_;
-    std::sort(last_update_.removed.begin(), last_update_.removed.end());
-    std::sort(created_in_update_.begin(), created_in_update_.end());
-    created_in_update_.erase(std::unique(created_in_update_.begin(), created_in_update_.end()),
-                             created_in_update_.end());
-    for (TriangleId t : created_in_update_)
-      if (is_finite(t)) last_update_.added.push_back(t);
+    // triangle if that one is alive and finite. The lists are sorted, so that
+    // two ways to the same update give the same lists; an edit's dozen slots
+    // are sorted by insertion, cheaper at that size than std::sort's setup.
+    auto sort_slots = [](std::vector<TriangleId>& slots) {
+      if (slots.size() > 32) {
+        std::sort(slots.begin(), slots.end());
+        return;
+      }
+      for (std::size_t i = 1; i < slots.size(); ++i) {
+        const TriangleId t = slots[i];
+        std::size_t j = i;
+        for (; j > 0 && t < slots[j - 1]; --j) slots[j] = slots[j - 1];
+        slots[j] = t;
+      }
+    };
+    last_update_.removed.swap(destroyed_in_update_);  // The old list's buffer is reused for the next update.
+    sort_slots(last_update_.removed);
+    sort_slots(created_in_update_);
+    TriangleId previous = TriangleId::none();
+    for (TriangleId t : created_in_update_) {
+      if (t != previous && is_finite(t)) last_update_.added.push_back(t);
+      previous = t;
+    }
   }
   created_in_update_.clear();
   destroyed_in_update_.clear();
