@@ -6,6 +6,7 @@ tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)
 tin_add_test(test_dag_revert SOURCES test_dag_revert.cpp LIBS tin_core)
 # The editing layer over the core (keyed edits, mirror, sync, edit scripts).
 tin_add_test(test_editing SOURCES test_editing.cpp LIBS tin_editing)
+tin_add_test(test_key_index SOURCES test_key_index.cpp LIBS tin_editing)
 tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_core)
 tin_add_test(test_walk_starts SOURCES test_walk_starts.cpp LIBS tin_core)
 tin_add_test(test_stored_slots SOURCES test_stored_slots.cpp LIBS tin_core)

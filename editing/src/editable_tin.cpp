@@ -89,14 +89,13 @@ void EditableTin::ensure_key_index() const {
   if (key_index_ready_) return;
   vertex_of_key_.reserve(tin_.vertex_count());
   for (std::uint32_t k = 0; k < key_of_vertex_.size(); ++k)
-    if (tin_.is_live(VertexId(named_from_ + k))) vertex_of_key_.emplace(key_of_vertex_[k], VertexId(named_from_ + k));
+    if (tin_.is_live(VertexId(named_from_ + k))) vertex_of_key_.set(key_of_vertex_[k], VertexId(named_from_ + k));
   key_index_ready_ = true;
 }
 
 VertexId EditableTin::vertex_of(const PointKey& key) const {
   ensure_key_index();
-  const auto it = vertex_of_key_.find(key);
-  if (it != vertex_of_key_.end()) return it->second;
+  if (const VertexId* v = vertex_of_key_.find(key)) return *v;
   return directory_ ? directory_->vertex_of(key) : VertexId::none();
 }
 
@@ -105,7 +104,7 @@ void EditableTin::set_key(const PointKey& key, VertexId v) {
   if (v.is_none() && !directory_)
     vertex_of_key_.erase(key);
   else
-    vertex_of_key_[key] = v;  // Over a directory, none hides the key's point at adoption.
+    vertex_of_key_.set(key, v);  // Over a directory, none hides the key's point at adoption.
 }
 
 void EditableTin::open_version() {

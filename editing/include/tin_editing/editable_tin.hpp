@@ -19,10 +19,10 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "tin/triangulation.hpp"
+#include "tin_editing/key_index.hpp"
 #include "tin_editing/point_key.hpp"
 
 namespace tin::editing {
@@ -159,7 +159,7 @@ class EditableTin {
   // Live vertices by key, built at the first look-up after a load (a batch
   // build that is never edited by key needs none). After adopt(), only the
   // keys edited since, over the directory (none: the key's point is gone).
-  mutable std::unordered_map<PointKey, VertexId, PointKeyHash> vertex_of_key_;
+  mutable KeyIndex vertex_of_key_;
   mutable bool key_index_ready_ = true;
   const KeyDirectory* directory_ = nullptr;
   // Keys and rows by handle, kept after removal, from handle named_from_ on
