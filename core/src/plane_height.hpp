@@ -2,6 +2,8 @@
 // what a removal's ears are ordered by (removal_ears.cpp). Its arithmetic is
 // the stage A of the exact predicates (predicates.cpp), whose error bounds
 // (error_bounds.hpp) it carries over to a quotient of their determinants.
+// Like them it needs a*b+c left uncontracted (the core is compiled with
+// -ffp-contract=off, and so is its test).
 #pragma once
 
 #include <cmath>
