@@ -19,8 +19,8 @@ namespace tin::cli {
 // quarters full (two slots a cache line: the next probe is mostly there).
 // A slot holds the value, the id's entry number and length, and its first
 // bytes (20 beside a 4-byte value, 16 beside an 8-byte one), so that a
-// lookup of a short id (survey point numbers and names are) reads one slot, where a node-based map reads a bucket and then a
-// node. Every id is also kept once in an arena in the order ids were made,
+// lookup of a short id (survey point numbers and names are) reads one slot,
+// where a node-based map reads a bucket and then a node. Every id is also kept once in an arena in the order ids were made,
 // for key(); the arena serves the comparison of longer ids and the rehash.
 template <class Value>
 class IdTable {

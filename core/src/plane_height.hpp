@@ -66,9 +66,9 @@ inline PlaneHeight plane_height_over(const Point2& a, const Point2& b, const Poi
   const double turn = left - right;
   const double turn_error = kCcwErrBoundA * (std::fabs(left) + std::fabs(right));
 
+  const double estimate = circle / turn;
   PlaneHeight height;
-  height.estimate = circle / turn;
-  if (!(turn > 0.0) || !std::isfinite(height.estimate)) height.estimate = kInfinity;
+  height.estimate = turn > 0.0 && std::isfinite(estimate) ? estimate : kInfinity;
   const bool underflow_possible = ra.tiny || rb.tiny || rc.tiny || tiny(bax, kOrientTinyDifference) ||
                                   tiny(bay, kOrientTinyDifference) || tiny(cax, kOrientTinyDifference) ||
                                   tiny(cay, kOrientTinyDifference);
@@ -88,7 +88,6 @@ inline PlaneHeight plane_height_over(const Point2& a, const Point2& b, const Poi
   // times more, each by a relative 2^-53 at most: the radius widened by
   // 2^-49 of itself, 2^-50 of the estimate's magnitude and 2^-1000 (for a
   // result rounded to a subnormal) covers them.
-  const double estimate = circle / turn;
   const double radius = (circle_error + std::fabs(estimate) * turn_error) / (turn - turn_error);
   const double margin = radius + (radius * 0x1p-49 + std::fabs(estimate) * 0x1p-50 + 0x1p-1000);
   height.low = estimate - margin;
