@@ -9,6 +9,7 @@ tin_add_test(test_editing SOURCES test_editing.cpp LIBS tin_editing)
 tin_add_test(test_key_index SOURCES test_key_index.cpp LIBS tin_editing)
 tin_add_test(test_removal_in_place SOURCES test_removal_in_place.cpp LIBS tin_core)
 tin_add_test(test_walk_starts SOURCES test_walk_starts.cpp LIBS tin_core)
+tin_add_test(test_slot_array SOURCES test_slot_array.cpp LIBS tin_core)
 tin_add_test(test_stored_slots SOURCES test_stored_slots.cpp LIBS tin_core)
 tin_add_test(test_batch_taken_over SOURCES test_batch_taken_over.cpp LIBS tin_core)
 # The batch built as two halves on two threads, and the canonical order the

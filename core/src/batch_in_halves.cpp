@@ -193,23 +193,25 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   const std::size_t n = sequence.size();
   const std::size_t right_count = n - left;
 
-  // The right half in a triangulation of its own: its vertex k is the
-  // whole's slot left + k.
+  // The right half in a triangulation of its own that works in stretches of
+  // the whole's arrays: its vertex k is the whole's slot left + k, and its
+  // triangle slot s the whole's base + s. Beside its root, the left half
+  // fills two slots per point it inserts (the split's three less the one
+  // it replaces; a swap reuses what it frees), and briefly three more at
+  // most off the free list, so it stays below base: the slots' own limit
+  // makes sure of it.
   Options half_options = whole.options_;
   half_options.build_threads = 1;
   half_options.max_versions = 0;
   half_options.record_changes = false;
   Triangulation right(half_options);
+  constexpr std::size_t kSlack = 64;
+  const std::size_t base = 2 * left + kSlack, right_slots = 2 * right_count + kSlack;
 
-  // The slots in insertion order, each half's gathered by its own thread
-  // (the whole's vertex arrays, and the right half's copy of its points).
+  // The slots in insertion order, each half's gathered by its own thread.
   whole.points_.resize(n);
   whole.elevations_.resize(n);
   whole.vertex_triangle_.assign(n, TriangleId::none());
-  whole.triangles_.reserve(2 * n + 16);
-  right.points_.resize(right_count);
-  right.vertex_triangle_.assign(right_count, TriangleId::none());
-  right.triangles_.reserve(2 * right_count + 16);
   // Gathers slots [begin, end); returns the least and the greatest x among them.
   auto gather = [&](std::size_t begin, std::size_t end) {
     double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
@@ -225,22 +227,28 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   };
   double left_max_x = 0, right_min_x = 0;
   {
-    std::jthread worker([&] {
-      right_min_x = gather(left, n).first;
-      std::copy(whole.points_.begin() + std::ptrdiff_t(left), whole.points_.end(), right.points_.begin());
-    });
+    std::jthread worker([&] { right_min_x = gather(left, n).first; });
     left_max_x = gather(0, left).second;
   }
   if (release_input) release_input();
+  right.points_ = whole.points_.lend(left, right_count);
+  right.vertex_triangle_ = whole.vertex_triangle_.lend(left, right_count);
+  // This builds the whole's triangle storage up to the right half's end
+  // (after the input is gone: the peak).
+  const Triangulation::TriangleRecord root = right.triangles_[0];
+  right.triangles_ = whole.triangles_.lend(base, right_slots);
+  right.triangles_.push_back(root);
 
   Seam left_seam, right_seam;
-  std::size_t left_end = 0;  // The left half's slot count.
-  BatchResult right_result;
+  // Each half writes its own inputs' entries, the right half in its own
+  // handles until the merge.
+  result.vertex_of_input.resize(n);
+  std::vector<DuplicatePoint> right_duplicates;
   std::exception_ptr right_failure;
   {
     std::jthread worker([&] {
       try {
-        right_result = right.insert_sequence(0, sequence.subspan(left), n, {}, {});
+        right.insert_sequence(0, sequence.subspan(left), result.vertex_of_input, right_duplicates, {});
         mark(right, left_max_x, /*keep_left=*/false, whole.points_[0], right_seam);
       } catch (...) {
         right_failure = std::current_exception();
@@ -250,13 +258,8 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     Triangulation::BatchProgress left_progress;
     if (progress)
       left_progress = [&](std::size_t done, std::size_t total) { progress(std::min(n, done * n / total), n); };
-    result = whole.insert_sequence(0, sequence.first(left), n, left_progress, std::move(result));
+    whole.insert_sequence(0, sequence.first(left), result.vertex_of_input, result.duplicates, left_progress);
     mark(whole, right_min_x, /*keep_left=*/true, right.points_[0], left_seam);
-    // The right half's slots go after the left's. Fresh pages cost a fault
-    // each (on this kind of machine, more than the copy into them): take
-    // them now, while the other thread may still be building.
-    left_end = whole.triangles_.size();
-    whole.triangles_.resize(std::max(whole.triangles_.capacity(), left_end + 2 * right_count + 16));
   }
   if (right_failure) std::rethrow_exception(right_failure);
 
@@ -282,7 +285,6 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
       whole_of_seam[in_seam.value()] = VertexId(std::uint32_t(left + v.value()));
     }
   }
-  right.points_ = std::vector<Point2>();  // The merge reads the right half's slots, not its points.
   auto seam_handle = [](const Seam& side, VertexId v) {
     return Triangulation::is_frame(v) ? v : side.seam_vertex[v.value()];
   };
@@ -332,41 +334,45 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   }
   std::sort(hole.begin(), hole.end());  // Slots in a fixed order whatever the flood's.
 
-  // The whole's slots: its own kept ones where they are, the marked ones freed,
-  // the right half's appended after them, the hole's in the freed slots.
+  // The whole's slots: its own kept ones where they are, the marked ones
+  // freed, then those below base that the left half left unused, then the
+  // right half's where it built them, its kept ones in the whole's handles
+  // and its marked ones freed; the hole's go in the freed slots.
   auto& slots = whole.triangles_;
   for (TriangleId t : left_seam.marked_triangles) {
     slots[t.value()].vertices[0] = VertexId::none();
     whole.free_triangles_.push_back(t);
   }
-  const std::uint32_t base = static_cast<std::uint32_t>(left_end);
-  std::size_t end = base + right.triangles_.size();  // The slots in use.
-  if (slots.size() < end) slots.resize(end);
+  for (std::size_t s = slots.size(); s < base; ++s) whole.free_triangles_.push_back(TriangleId(std::uint32_t(s)));
+  const std::size_t right_end = right.triangles_.size();
+  slots.take_back(std::move(right.triangles_));
+  whole.points_.take_back(std::move(right.points_));
+  whole.vertex_triangle_.take_back(std::move(right.vertex_triangle_));
   auto whole_vertex = [&](VertexId v) {
     return Triangulation::is_frame(v) || v.is_none() ? v : VertexId(std::uint32_t(left + v.value()));
   };
-  for (std::size_t s = 0; s < right.triangles_.size(); ++s) {
-    Triangulation::TriangleRecord record = right.triangles_[s];
+  const auto whole_triangle = [&](TriangleId t) { return TriangleId(std::uint32_t(base + t.value())); };
+  for (std::size_t s = 0; s < right_end; ++s) {
+    Triangulation::TriangleRecord& record = slots[base + s];
     if (record.vertices[0].is_none() || right_seam.marked[s]) {
       record.vertices[0] = VertexId::none();
-      whole.free_triangles_.push_back(TriangleId(base + std::uint32_t(s)));
+      whole.free_triangles_.push_back(whole_triangle(TriangleId(std::uint32_t(s))));
     } else {
       for (VertexId& v : record.vertices) v = whole_vertex(v);
       for (TriangleId& u : record.neighbours)
-        u = u.is_none() || right_seam.marked[u.value()] ? TriangleId::none() : TriangleId(base + u.value());
+        u = u.is_none() || right_seam.marked[u.value()] ? TriangleId::none() : whole_triangle(u);
     }
-    slots[base + s] = record;
   }
-  for (std::size_t k = 0; k < right_count; ++k) {
-    const TriangleId t = right.vertex_triangle_[k];
-    whole.vertex_triangle_[left + k] = t.is_none() ? t : TriangleId(base + t.value());
+  for (std::size_t k = left; k < n; ++k) {
+    TriangleId& t = whole.vertex_triangle_[k];
+    if (!t.is_none()) t = whole_triangle(t);
   }
   std::vector<TriangleId> slot_of_hole(seam.triangles_.size(), TriangleId::none());
   // Freed slots from the back of the list: the right half's, then the left's.
   for (TriangleId t : hole) {
     if (whole.free_triangles_.empty()) {
-      if (end == slots.size()) slots.emplace_back();
-      slot_of_hole[t.value()] = TriangleId(std::uint32_t(end++));
+      slot_of_hole[t.value()] = TriangleId(std::uint32_t(slots.size()));
+      slots.push_back({});
     } else {
       slot_of_hole[t.value()] = whole.free_triangles_.back();
       whole.free_triangles_.pop_back();
@@ -386,12 +392,11 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     }
   }
   for (const Wall& w : walls) {
-    const TriangleId kept = w.right_half ? TriangleId(base + w.kept.value()) : w.kept;
+    const TriangleId kept = w.right_half ? whole_triangle(w.kept) : w.kept;
     const TriangleId behind = slot_of_hole[w.hole.value()];
     slots[kept.value()].neighbours[w.index] = behind;
     slots[behind.value()].neighbours[w.hole_index] = kept;
   }
-  slots.resize(end);
   whole.last_triangle_ = slot_of_hole[hole.front().value()];
   whole.live_vertex_count_ += right.live_vertex_count_;
   Statistics& stats = whole.stats_;
@@ -406,12 +411,12 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
 
   // The right half's inputs, in the whole's handles.
   for (std::size_t k = left; k < n; ++k) {
-    const std::uint32_t input = sequence[k];
-    result.vertex_of_input[input] = whole_vertex(right_result.vertex_of_input[input]);
+    VertexId& vertex = result.vertex_of_input[sequence[k]];
+    vertex = whole_vertex(vertex);
   }
   // Each half's duplicates are sorted by input index already.
   const auto left_duplicates = std::ptrdiff_t(result.duplicates.size());
-  for (DuplicatePoint d : right_result.duplicates) {
+  for (DuplicatePoint d : right_duplicates) {
     d.kept = whole_vertex(d.kept);
     result.duplicates.push_back(d);
   }

@@ -34,7 +34,7 @@ std::optional<Triangulation> refuse(std::string* problem, const Parts&... parts)
 }  // namespace
 
 Triangulation::Arrays Triangulation::into_arrays(Triangulation&& tin) {
-  Arrays arrays{std::move(tin.points_), std::move(tin.elevations_), std::move(tin.triangles_)};
+  Arrays arrays{std::move(tin.points_).release(), std::move(tin.elevations_), std::move(tin.triangles_).release()};
   const Options options = tin.options_;
   tin = Triangulation(options);
   return arrays;

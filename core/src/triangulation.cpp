@@ -335,7 +335,7 @@ BatchResult Triangulation::insert_batch(std::vector<Point2>&& points, std::vecto
     points_ = std::move(points);
     elevations_ = std::move(z);
   } else {
-    points_.insert(points_.end(), points.begin(), points.end());
+    points_.append(points);
     elevations_.insert(elevations_.end(), z.begin(), z.end());
     points = std::vector<Point2>();
     z = std::vector<double>();
@@ -357,47 +357,46 @@ BatchResult Triangulation::insert_slots(std::uint32_t first, std::span<const std
     }
   }
 
-  result = insert_sequence(first, sequence, sequence.size(), progress, std::move(result));
+  result.vertex_of_input.resize(sequence.size());  // Every entry is written by insert_sequence().
+  insert_sequence(first, sequence, result.vertex_of_input, result.duplicates, progress);
   if (buckets_) buckets_->clear();
   end_update(sequence.size() - result.duplicates.size());
   if (progress) progress(sequence.size(), sequence.size());
   return result;
 }
 
-BatchResult Triangulation::insert_sequence(std::uint32_t first, std::span<const std::uint32_t> sequence,
-                                           std::size_t input_count, const BatchProgress& progress,
-                                           BatchResult result) {
+void Triangulation::insert_sequence(std::uint32_t first, std::span<const std::uint32_t> sequence,
+                                    std::span<VertexId> vertex_of_input, std::vector<DuplicatePoint>& duplicates,
+                                    const BatchProgress& progress) {
   auto input_of = [&](VertexId v) { return sequence[v.value() - first]; };
   auto in_batch = [&](VertexId v) { return v.value() >= first && v.value() < first + sequence.size(); };
-  result.vertex_of_input.resize(input_count);  // Every entry of this sequence's inputs is written below.
-  result.duplicates.clear();
+  duplicates.clear();
   std::vector<VertexId> duplicate_slots;  // Per duplicate, a slot holding its (x, y).
   for (std::uint32_t k = 0; k < sequence.size(); ++k) {
     if (progress && (k & 0xFFFFu) == 0) progress(k, sequence.size());
     const VertexId v(first + k);
     const InsertResult inserted = insert_vertex(v, locate_vertex(v));
-    result.vertex_of_input[sequence[k]] = inserted.vertex;
+    vertex_of_input[sequence[k]] = inserted.vertex;
     if (inserted.inserted) continue;
     const VertexId kept = inserted.vertex;
     duplicate_slots.push_back(v);
     if (in_batch(kept) && input_of(kept) > sequence[k]) {
       // The point inserted first came later in the input: the earlier one takes its place.
       relabel_vertex(kept, v);
-      result.duplicates.push_back({input_of(kept), v});
+      duplicates.push_back({input_of(kept), v});
     } else {
-      result.duplicates.push_back({sequence[k], kept});
+      duplicates.push_back({sequence[k], kept});
     }
   }
   // Chains of equal points may have moved the kept vertex more than once.
-  for (std::size_t i = 0; i < result.duplicates.size(); ++i)
-    result.duplicates[i].kept = find_vertex(points_[duplicate_slots[i].value()]);
-  std::sort(result.duplicates.begin(), result.duplicates.end(),
+  for (std::size_t i = 0; i < duplicates.size(); ++i)
+    duplicates[i].kept = find_vertex(points_[duplicate_slots[i].value()]);
+  std::sort(duplicates.begin(), duplicates.end(),
             [](const DuplicatePoint& a, const DuplicatePoint& b) { return a.input_index < b.input_index; });
-  for (const DuplicatePoint& d : result.duplicates) {
-    result.vertex_of_input[d.input_index] = d.kept;
-    if (in_batch(d.kept)) result.vertex_of_input[input_of(d.kept)] = d.kept;
+  for (const DuplicatePoint& d : duplicates) {
+    vertex_of_input[d.input_index] = d.kept;
+    if (in_batch(d.kept)) vertex_of_input[input_of(d.kept)] = d.kept;
   }
-  return result;
 }
 
 }  // namespace tin

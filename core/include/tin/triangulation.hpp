@@ -36,6 +36,7 @@
 
 #include "tin/ids.hpp"
 #include "tin/point.hpp"
+#include "tin/slot_array.hpp"
 #include "tin/change.hpp"
 #include "tin/statistics.hpp"
 
@@ -338,10 +339,13 @@ class Triangulation {
                            const BatchProgress& progress, BatchResult result);
   // insert_slots() without its bookkeeping (the buckets, end_update): the
   // points of slots first, first + 1, ... inserted and their duplicates
-  // resolved. Input indices (the values of `sequence`) are below input_count,
-  // the size of result.vertex_of_input.
-  BatchResult insert_sequence(std::uint32_t first, std::span<const std::uint32_t> sequence,
-                              std::size_t input_count, const BatchProgress& progress, BatchResult result);
+  // resolved. Input indices (the values of `sequence`) index
+  // vertex_of_input, which gets an entry for each of them and no other (the
+  // two halves of a batch fill one array); `duplicates` gets this
+  // sequence's, sorted by input index.
+  void insert_sequence(std::uint32_t first, std::span<const std::uint32_t> sequence,
+                       std::span<VertexId> vertex_of_input, std::vector<DuplicatePoint>& duplicates,
+                       const BatchProgress& progress);
   // Building a batch as two halves (Options::build_threads, core/src/batch_in_halves.cpp).
   // Whether a batch of `count` points in `order` qualifies.
   bool builds_in_halves(InsertionOrder order, std::size_t count) const;
@@ -400,15 +404,15 @@ class Triangulation {
   std::mt19937_64 random_;
 
   // Vertices, indexed by VertexId.
-  std::vector<Point2> points_;
+  SlotArray<Point2> points_;
   std::vector<double> elevations_;
-  std::vector<TriangleId> vertex_triangle_;  // A live triangle at the vertex; none when not live.
+  SlotArray<TriangleId> vertex_triangle_;  // A live triangle at the vertex; none when not live.
   std::vector<std::uint64_t> user_ids_;      // Allocated on the first user id.
   std::vector<bool> has_user_id_;
   std::size_t live_vertex_count_ = 0;
 
   // Triangles, indexed by TriangleId.
-  std::vector<TriangleRecord> triangles_;
+  SlotArray<TriangleRecord> triangles_;
   std::vector<TriangleId> free_triangles_;     // Dead slots, reused first (they are warm in cache).
   TriangleId last_triangle_;                   // Start of the next walk.
 
