@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "geographic_options.hpp"
 #include "json_writer.hpp"
+#include "line_numbers.hpp"
 #include "mesh_export.hpp"
 #include "point_input_options.hpp"
 #include "progress.hpp"
@@ -80,6 +81,7 @@ struct MergedInput {
   std::vector<std::filesystem::path> paths;
   std::vector<std::size_t> first_point;  // per input, into table
   io::PointTable table;
+  LineNumbers lines;  // The table's source_line, once no reader appends to it.
 
   std::size_t input_of(std::size_t point) const {
     const auto after = std::upper_bound(first_point.begin(), first_point.end(), point);
@@ -87,7 +89,7 @@ struct MergedInput {
   }
   std::string path_of(std::size_t point) const { return paths[input_of(point)].string(); }
   std::string where(std::size_t point) const {
-    return path_of(point) + ":" + std::to_string(table.source_line[point]);
+    return path_of(point) + ":" + std::to_string(lines[point]);
   }
 };
 
@@ -109,7 +111,7 @@ DuplicatePolicy parse_duplicates(const std::string& name) {
 
 // "line 2" when both points are in the same file, else "other.xyz:2".
 std::string other_point(const MergedInput& in, std::size_t point, std::size_t other) {
-  if (in.input_of(point) == in.input_of(other)) return "line " + std::to_string(in.table.source_line[other]);
+  if (in.input_of(point) == in.input_of(other)) return "line " + std::to_string(in.lines[other]);
   return in.where(other);
 }
 
@@ -178,6 +180,7 @@ int build_command(const std::vector<std::string>& raw) {
   const std::optional<io::FittedFrame> fitted = fit_frame(geographic, points, in.paths.front());
   if (fitted)
     for (std::size_t i = 0; i < point_count; ++i) xy[i] = {fitted->working.x[i], fitted->working.y[i]};
+  in.lines = LineNumbers(std::move(points.source_line));
   const double project_s = seconds_since(project_start);
 
   const auto triangulate_start = Clock::now();
@@ -224,7 +227,7 @@ int build_command(const std::vector<std::string>& raw) {
     const DuplicatePoint& d = batch.duplicates[k];
     const std::size_t first = first_of_vertex[d.kept.value()];
     if (duplicate_policy == DuplicatePolicy::error)
-      throw io::ParseError(in.path_of(d.input_index), points.source_line[d.input_index],
+      throw io::ParseError(in.path_of(d.input_index), in.lines[d.input_index],
                            "duplicate point: same x and y as " + other_point(in, d.input_index, first));
     if (k < 10 && !quiet)
       std::fprintf(stderr, "tin build: %s: duplicate of %s %s\n", in.where(d.input_index).c_str(),
@@ -257,7 +260,8 @@ int build_command(const std::vector<std::string>& raw) {
   std::size_t vertex_count = 0, triangle_count = 0;
   if (mesh_copy) {
     io::Mesh mesh = export_mesh(std::move(tin), vertex_order);
-    if (fitted) set_output_coordinates(mesh, input_of_vertex, points, geographic, fitted->frame, in.paths.front());
+    if (fitted)
+      set_output_coordinates(mesh, input_of_vertex, points, in.lines, geographic, fitted->frame, in.paths.front());
     if (!z_of_vertex.empty())
       for (std::size_t k = 0; k < vertex_order.size(); ++k) mesh.vertices[k][2] = z_of_vertex[vertex_order[k].value()];
     // The input's point ids, descriptions and CRS, for the formats that hold them.
@@ -269,7 +273,6 @@ int build_command(const std::vector<std::string>& raw) {
     // OFF, PLY and OBJ straight from the triangulation, without a copy. The
     // line numbers served the messages above: the write needs the vertices only.
     release(batch.vertex_of_input);
-    release(points.source_line);
     const TriangulationMesh mesh(std::move(tin), vertex_order, z_of_vertex);
     io::write_mesh(output, mesh, format);
     vertex_count = mesh.vertex_count(), triangle_count = mesh.triangle_count();

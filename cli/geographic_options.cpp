@@ -87,12 +87,13 @@ std::optional<io::FittedFrame> fit_frame(const GeographicOptions& options, const
 }
 
 void set_output_coordinates(io::Mesh& mesh, std::span<const std::size_t> input_of_vertex,
-                            const io::PointTable& points, const GeographicOptions& options,
-                            const io::CoordinateFrame& frame, const std::string& input) {
+                            const io::PointTable& points, const LineNumbers& lines,
+                            const GeographicOptions& options, const io::CoordinateFrame& frame,
+                            const std::string& input) {
   for (std::size_t k = 0; k < input_of_vertex.size(); ++k) {
     const std::size_t i = input_of_vertex[k];
     const io::FramePoint p =
-        frame.forward({points.x[i], points.y[i], points.z[i]}, options.output, {input, points.source_line[i]});
+        frame.forward({points.x[i], points.y[i], points.z[i]}, options.output, {input, lines[i]});
     mesh.vertices[k] = {p.x, p.y, p.z};
   }
 }

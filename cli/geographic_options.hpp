@@ -15,6 +15,7 @@
 
 #include "arguments.hpp"
 #include "json_writer.hpp"
+#include "line_numbers.hpp"
 #include "tin_io/geographic_frame.hpp"
 #include "tin_io/mesh.hpp"
 #include "tin_io/point_table.hpp"
@@ -50,10 +51,12 @@ std::optional<io::FittedFrame> fit_frame(const GeographicOptions& options, const
 
 // Sets mesh vertex k to the point of table row input_of_vertex[k] in the
 // space the options ask for: the table's own numbers for `original`, bit for
-// bit, else the frame's forward map of them.
+// bit, else the frame's forward map of them (whose messages name the row's
+// line in `lines`).
 void set_output_coordinates(io::Mesh& mesh, std::span<const std::size_t> input_of_vertex,
-                            const io::PointTable& points, const GeographicOptions& options,
-                            const io::CoordinateFrame& frame, const std::string& input);
+                            const io::PointTable& points, const LineNumbers& lines,
+                            const GeographicOptions& options, const io::CoordinateFrame& frame,
+                            const std::string& input);
 
 // Where the frame of a TIN is recorded: "OUTPUT.frame" next to it.
 std::filesystem::path frame_path_for(const std::filesystem::path& output);

@@ -2,6 +2,9 @@
 # The id table of tin replay (cli/id_table.hpp), on its own.
 tin_add_test(test_id_table SOURCES test_id_table.cpp LIBS tin_core)
 target_include_directories(test_id_table PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+# tin build's line numbers for messages (cli/line_numbers.hpp).
+tin_add_test(test_line_numbers SOURCES test_line_numbers.cpp)
+target_include_directories(test_line_numbers PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 tin_add_test(test_cli SOURCES test_cli.cpp LIBS tin_io)
 target_compile_definitions(test_cli PRIVATE TIN_EXECUTABLE="$<TARGET_FILE:tin>"
                                             TIN_DATAGEN_EXECUTABLE="$<TARGET_FILE:tin-datagen>")
