@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
+#include <vector>
 
 #include "triangulation_fixtures.hpp"
 
@@ -206,6 +208,68 @@ TEST(Triangulation, PointOnTheLineOfAHullEdge) {
     const auto hull = t.convex_hull();
     EXPECT_EQ(hull.size(), 7u);  // The six on y = 0 and (3, 4.5); (2, 3) and (1, 1.5) are inside.
   }
+}
+
+// The hull as the frame triangles give it: every triangle (a, b, F) with one
+// frame vertex F has the hull edge from b to a; the cycle from the least
+// handle. convex_hull() finds one such triangle by a walk and follows the
+// hull from it, so it must give exactly this from wherever the walk starts.
+std::vector<VertexId> hull_by_scanning_every_slot(const Triangulation& t) {
+  std::map<VertexId, VertexId> next;
+  for (std::size_t s = 0; s < t.triangle_slot_count(); ++s) {
+    const TriangleId slot(static_cast<std::uint32_t>(s));
+    if (!t.is_live(slot)) continue;
+    int frames = 0, k = 0;
+    for (int i = 0; i < 3; ++i)
+      if (Triangulation::is_frame(t.vertex(slot, i))) ++frames, k = i;
+    if (frames == 1) next[t.vertex(slot, (k + 2) % 3)] = t.vertex(slot, (k + 1) % 3);
+  }
+  std::vector<VertexId> hull;
+  if (next.empty()) return hull;
+  VertexId v = next.begin()->first;
+  do {
+    hull.push_back(v);
+    v = next.at(v);
+  } while (v != hull.front() && hull.size() <= next.size());
+  return hull;
+}
+
+TEST(Triangulation, ConvexHullFromAWalkIsTheFrameTrianglesCycle) {
+  std::mt19937_64 random(23);
+  const std::vector<std::vector<Point2>> sets = {testing::uniform_points(3000, 4), testing::integer_grid(40, 30),
+                                                 testing::points_on_circle(500), testing::clustered_points(2000, 6),
+                                                 {{0, 0}, {1, 0}, {0, 1}}};
+  for (const auto& points : sets) {
+    Triangulation t;
+    std::vector<VertexId> vertices;
+    for (const Point2& p : points) vertices.push_back(t.insert(p).vertex);
+    ASSERT_FALSE(t.convex_hull().empty());
+    EXPECT_EQ(t.convex_hull(), hull_by_scanning_every_slot(t));
+    // Removals (hull vertices among them) leave the last triangle elsewhere.
+    std::shuffle(vertices.begin(), vertices.end(), random);
+    for (std::size_t k = 0; k + 3 < vertices.size() && k < 200; ++k) {
+      ASSERT_TRUE(t.remove(vertices[k]));
+      if (k % 20 == 0) {
+        ASSERT_EQ(t.convex_hull(), hull_by_scanning_every_slot(t)) << k;
+      }
+    }
+    EXPECT_EQ(t.convex_hull(), hull_by_scanning_every_slot(t));
+  }
+}
+
+TEST(Triangulation, ConvexHullOfCollinearPointsAndOfOnePoint) {
+  Triangulation t;
+  t.insert({5, 5});
+  EXPECT_EQ(t.convex_hull().size(), 1u);
+  t.insert({1, 1});
+  t.insert({3, 3});
+  const std::vector<VertexId> hull = t.convex_hull();
+  ASSERT_EQ(hull.size(), 3u);  // Along the segment, in (x, y) order.
+  EXPECT_EQ(t.point(hull[0]), (Point2{1, 1}));
+  EXPECT_EQ(t.point(hull[2]), (Point2{5, 5}));
+  t.insert({0, 4});
+  EXPECT_EQ(t.convex_hull().size(), 4u);
+  EXPECT_EQ(t.convex_hull(), hull_by_scanning_every_slot(t));
 }
 
 TEST(Triangulation, LastUpdateListsTheChangedTriangles) {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
-#include <map>
+#include <stdexcept>
 
 #include "frame_predicates.hpp"
 #include "history_dag.hpp"
@@ -80,31 +80,74 @@ std::vector<std::array<VertexId, 3>> Triangulation::finite_triangles() const {
 std::vector<VertexId> Triangulation::convex_hull() const {
   std::vector<VertexId> hull;
   if (live_vertex_count_ == 0) return hull;
-  if (finite_triangle_count() == 0) {
-    // All points collinear: the hull degenerates to the segment; list them along it.
+  const auto all_on_a_line = [&] {
+    // The hull degenerates to the segment (or a point): every vertex is on
+    // it, so listing them all along it costs no more than the answer.
     for (std::size_t v = 0; v < vertex_triangle_.size(); ++v)
       if (!vertex_triangle_[v].is_none()) hull.push_back(VertexId(std::uint32_t(v)));
     std::sort(hull.begin(), hull.end(),
               [&](VertexId a, VertexId b) { return lexicographically_less(point(a), point(b)); });
     return hull;
+  };
+  const auto frames_of = [&](TriangleId t) {
+    const auto& v = triangles_[t.value()].vertices;
+    return int(is_frame(v[0])) + int(is_frame(v[1])) + int(is_frame(v[2]));
+  };
+  const auto corner_of = [&](TriangleId t, VertexId v) {
+    const auto& c = triangles_[t.value()].vertices;
+    return c[0] == v ? 0 : (c[1] == v ? 1 : 2);
+  };
+  // The next triangle counter-clockwise around the vertex v of t.
+  const auto around = [&](TriangleId t, VertexId v) { return triangles_[t.value()].neighbours[(corner_of(t, v) + 1) % 3]; };
+
+  // A walk from the last triangle toward the frame vertex F2 (straight up,
+  // far beyond the points) reaches a frame triangle; it crosses an edge
+  // only toward F2, so it ends, the TIN being Delaunay. About sqrt(n) steps.
+  const FramePredicates predicates(points_);
+  const VertexId top = FramePredicates::frame_vertex(2);
+  TriangleId t = last_triangle_;
+  for (std::size_t steps = 0; frames_of(t) == 0; ++steps) {
+    if (steps > triangles_.size()) throw std::logic_error("tin: the walk to the frame does not end");
+    const auto& c = triangles_[t.value()].vertices;
+    int i = 0;
+    while (i < 3 && predicates.orient(c[(i + 1) % 3], c[(i + 2) % 3], top) != Sign::negative) ++i;
+    if (i == 3) throw std::logic_error("tin: a finite triangle holds the frame vertex");
+    t = triangles_[t.value()].neighbours[i];
   }
-  // Every hull edge ab has the triangle (a, b, F) on its outer side, F a frame
-  // vertex; walking the hull counter-clockwise goes from b to a.
-  std::map<VertexId, VertexId> next;
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const auto& v = triangles_[t].vertices;
-    if (v[0].is_none()) continue;
-    const int frames = int(is_frame(v[0])) + int(is_frame(v[1])) + int(is_frame(v[2]));
-    if (frames != 1) continue;
-    const int k = is_frame(v[0]) ? 0 : (is_frame(v[1]) ? 1 : 2);
-    next[v[(k + 2) % 3]] = v[(k + 1) % 3];
+  // Around one of its finite corners (on the hull), a triangle (a, b, F)
+  // with one frame vertex F: ab is a hull edge, walked from b to a.
+  {
+    const auto& c = triangles_[t.value()].vertices;
+    const VertexId a = !is_frame(c[0]) ? c[0] : (!is_frame(c[1]) ? c[1] : c[2]);
+    const TriangleId first = t;
+    while (frames_of(t) != 1) {
+      t = around(t, a);
+      if (t == first) return all_on_a_line();  // A single vertex: its star is the frame's three triangles.
+    }
   }
-  const VertexId start = next.begin()->first;
-  VertexId v = start;
+  const auto frame_corner = [&](TriangleId u) {
+    const auto& c = triangles_[u.value()].vertices;
+    return is_frame(c[0]) ? 0 : (is_frame(c[1]) ? 1 : 2);
+  };
+  // With every point on one line, the triangle across ab has a frame vertex too.
+  if (frames_of(triangles_[t.value()].neighbours[frame_corner(t)]) != 0) return all_on_a_line();
+  // Hull vertex b = v[k + 2] of (a, b, F) with F at k is followed by a = v[k + 1];
+  // the next edge's frame triangle is in a's star.
+  const TriangleId start = t;
   do {
-    hull.push_back(v);
-    v = next.at(v);
-  } while (v != start && hull.size() <= next.size());
+    const auto& c = triangles_[t.value()].vertices;
+    const int k = frame_corner(t);
+    hull.push_back(c[(k + 2) % 3]);
+    const VertexId a = c[(k + 1) % 3];
+    if (hull.size() > live_vertex_count_) throw std::logic_error("tin: the hull does not close");
+    const TriangleId from = t;
+    do {
+      t = around(t, a);
+    } while (t != from && !(frames_of(t) == 1 && triangles_[t.value()].vertices[(frame_corner(t) + 2) % 3] == a));
+    if (t == from) throw std::logic_error("tin: a hull vertex without a next hull edge");
+  } while (t != start);
+  // Listed from the least handle, whichever triangle the walk reached.
+  std::rotate(hull.begin(), std::min_element(hull.begin(), hull.end()), hull.end());
   return hull;
 }
 
