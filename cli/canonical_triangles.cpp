@@ -27,7 +27,7 @@ bool is_finite(const Triangulation::TriangleRecord& r) {
 CanonicalTriangles::CanonicalTriangles(std::vector<Triangulation::TriangleRecord>&& slots,
                                        std::span<const std::uint32_t> index_of_vertex, std::size_t vertex_count)
     : slots_(std::move(slots)), end_(vertex_count + 1, 0) {
-  // The corners as output indices from the least; end_[k + 1] counts least index k.
+  // The corners as output indices from the least, each thread over half the slots.
   std::atomic<std::size_t> finite{0};
   on_two_threads(slots_.size(), [&](std::size_t begin, std::size_t finish) {
     std::size_t count = 0;
@@ -45,25 +45,37 @@ CanonicalTriangles::CanonicalTriangles(std::vector<Triangulation::TriangleRecord
       else if (c < a && c < b)
         std::tie(a, b, c) = std::tuple(c, a, b);
       corners = {VertexId(a), VertexId(b), VertexId(c)};
-      std::atomic_ref<std::uint32_t>(end_[a + 1]).fetch_add(1, std::memory_order_relaxed);
       ++count;
     }
     finite.fetch_add(count, std::memory_order_relaxed);
   });
   size_ = finite.load();
-  // end_[k] becomes where least index k starts; the second pass advances it to where it ends.
+  // The count and the scatter, each thread over every slot but for the
+  // least indices of its own half only. The places of a half are a range of
+  // their own, so no increment is shared. Atomic increments (a full fence
+  // each on x86) kept the random accesses from overlapping: at 10^7 points
+  // the first pass, rotating and counting, took 0.49 s with them against
+  // 0.26 s for these two, and the scatter 0.76 s against 0.41-0.55 s.
+  // A dead slot's none is above every index, so it falls in neither half.
+  const std::uint32_t middle = static_cast<std::uint32_t>(vertex_count / 2);
+  const auto by_least_index = [&](auto&& visit) {
+    std::jthread other([&] {
+      for (auto& slot : slots_)
+        if (const std::uint32_t a = slot.vertices[0].value(); a >= middle && a < vertex_count) visit(a, slot);
+    });
+    for (auto& slot : slots_)
+      if (const std::uint32_t a = slot.vertices[0].value(); a < middle) visit(a, slot);
+  };
+  // end_[k + 1] counts least index k, then becomes where k starts; the
+  // scatter advances it to where k ends.
+  by_least_index([&](std::uint32_t a, const Triangulation::TriangleRecord&) { ++end_[a + 1]; });
   for (std::size_t k = 1; k <= vertex_count; ++k) end_[k] += end_[k - 1];
-  on_two_threads(slots_.size(), [&](std::size_t begin, std::size_t finish) {
-    for (std::size_t s = begin; s < finish; ++s) {
-      const auto& corners = slots_[s].vertices;
-      if (corners[0].is_none()) continue;
-      const std::uint32_t place =
-          std::atomic_ref<std::uint32_t>(end_[corners[0].value()]).fetch_add(1, std::memory_order_relaxed);
-      // Slot `place`'s neighbours are written by no one else and read by no
-      // one in this pass (the pass reads corners only).
-      slots_[place].neighbours[0] = TriangleId(corners[1].value());
-      slots_[place].neighbours[1] = TriangleId(corners[2].value());
-    }
+  // Slot `place`'s neighbours are written by one thread and read by none in
+  // this pass (it reads corners only).
+  by_least_index([&](std::uint32_t a, const Triangulation::TriangleRecord& slot) {
+    auto& into = slots_[end_[a]++].neighbours;
+    into[0] = TriangleId(slot.vertices[1].value());
+    into[1] = TriangleId(slot.vertices[2].value());
   });
   // Each least index's triangles by their second index, by insertion: there are a few.
   on_two_threads(vertex_count, [&](std::size_t begin, std::size_t finish) {

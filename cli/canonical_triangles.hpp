@@ -16,12 +16,14 @@ namespace tin::cli {
 // The finite triangles of a triangulation's slots in output indices, sorted
 // into the canonical order where the slots lie.
 //
-// Two passes over the slots, each shared by two threads: the first rewrites
-// each finite slot's corners as output indices from the least one and
-// counts the triangles per least index; the second moves each triangle's
-// other two indices into the neighbour fields of the slot at its place in
-// that count order (the neighbour fields are free once the slots are taken
-// over, and there are at least as many slots as finite triangles). Then
+// Passes over the slots, each shared by two threads: the first rewrites
+// each finite slot's corners as output indices from the least one (each
+// thread over half the slots); the next two count the triangles per least
+// index, then move each triangle's other two indices into the neighbour
+// fields of the slot at its place in that count order (each thread over
+// every slot, for the least indices of its half; the neighbour fields are
+// free once the slots are taken over, and there are at least as many slots
+// as finite triangles). Then
 // each least index's few triangles (two on average) are sorted by the next
 // index, which tells them apart: only one has the directed edge from the
 // least corner to it. Beside the slots this holds 4 bytes per output index.
