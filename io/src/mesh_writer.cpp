@@ -1,12 +1,14 @@
 #include "tin_io/mesh_writer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <ostream>
+#include <span>
 #include <string>
 
 #include "mesh_formats.hpp"
@@ -153,11 +155,22 @@ std::string ply_header(const MeshSource& mesh, const char* encoding) {
 
 // The bytes of a value in little-endian order, whatever the host's order.
 template <class T>
-void append_little_endian(std::string& out, T value) {
-  std::array<char, sizeof(T)> bytes;
-  std::memcpy(bytes.data(), &value, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big) std::reverse(bytes.begin(), bytes.end());
-  out.append(bytes.data(), bytes.size());
+void store_little_endian(char* at, T value) {
+  std::memcpy(at, &value, sizeof(T));
+  if constexpr (std::endian::native == std::endian::big) std::reverse(at, at + sizeof(T));
+}
+
+// Appends a block of records of `size` bytes each, encode(record, at)
+// writing one at `at`: the buffer grows once per block, not per number.
+template <class Record, class Encode>
+void append_records(std::string& out, std::span<const Record> records, std::size_t size, Encode&& encode) {
+  const std::size_t first = out.size();
+  out.resize(first + records.size() * size);
+  char* at = out.data() + first;
+  for (const Record& record : records) {
+    encode(record, at);
+    at += size;
+  }
 }
 
 // Binary PLY: 24 bytes per vertex, 13 per triangle, about a third of the
@@ -168,19 +181,19 @@ void write_ply_binary(std::ostream& os, const MeshSource& mesh) {
   b += ply_header(mesh, "binary_little_endian");
   bool ok = true;
   mesh.each_vertex_block([&](MeshSource::VertexBlock block) {
-    for (const auto& v : block) {
-      if (!ok) return;
-      for (const double c : v) append_little_endian(b, c);
-      ok = w.maybe_flush();
-    }
+    if (!ok) return;
+    append_records(b, block, 24, [](const std::array<double, 3>& v, char* at) {
+      for (int i = 0; i < 3; ++i) store_little_endian(at + 8 * i, v[i]);
+    });
+    ok = w.maybe_flush();
   });
   mesh.each_triangle_block([&](MeshSource::TriangleBlock block) {
-    for (const auto& t : block) {
-      if (!ok) return;
-      b += '\3';
-      for (const std::uint32_t i : t) append_little_endian(b, static_cast<std::int32_t>(i));
-      ok = w.maybe_flush();
-    }
+    if (!ok) return;
+    append_records(b, block, 13, [](const std::array<std::uint32_t, 3>& t, char* at) {
+      at[0] = '\3';
+      for (int i = 0; i < 3; ++i) store_little_endian(at + 1 + 4 * i, static_cast<std::int32_t>(t[i]));
+    });
+    ok = w.maybe_flush();
   });
   if (ok) w.flush();
 }
