@@ -10,6 +10,7 @@
 #include <ostream>
 #include <string>
 #include <system_error>
+#include <thread>
 
 namespace tin::io::detail {
 
@@ -29,29 +30,68 @@ inline void append_uint(std::string& out, std::uint64_t v) {
   out.append(buf.data(), result.ptr);
 }
 
-// Accumulates text and passes it to the stream in blocks of about 1 MiB.
+// Accumulates text and passes it to the stream in blocks of about 1 MiB. A
+// full block is written on a thread of its own while the caller fills the
+// next: the kernel's copy of a large file into its cache (about a third of a
+// second for the 500 MB of a 10^7-point PLY) then overlaps the formatting.
+// The stream is touched by one thread at a time: the caller's thread only
+// after the block in flight is done (flush() waits for it).
 class BlockWriter {
  public:
-  explicit BlockWriter(std::ostream& os) : os_(os) { buf_.reserve(block_size + 256); }
+  explicit BlockWriter(std::ostream& os) : os_(os) {
+    buf_.reserve(block_size + 256);
+    in_flight_.reserve(block_size + 256);
+  }
+  BlockWriter(const BlockWriter&) = delete;
+  BlockWriter& operator=(const BlockWriter&) = delete;
+  ~BlockWriter() { wait(); }
 
   std::string& buffer() { return buf_; }
 
-  // Call after each record; writes out the block once it is full. Returns
+  // Call after each record; hands the block over once it is full. Returns
   // false once the stream has failed, so callers can stop early.
   bool maybe_flush() {
-    if (buf_.size() >= block_size) flush();
-    return static_cast<bool>(os_);
+    if (buf_.size() >= block_size) hand_over();
+    return !failed_;
   }
 
+  // Writes out what is buffered, and waits until the stream has it.
   void flush() {
-    if (!buf_.empty() && os_) os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-    buf_.clear();
+    hand_over();
+    wait();
   }
 
  private:
   static constexpr std::size_t block_size = std::size_t{1} << 20;
+
+  void wait() {
+    if (!writer_.joinable()) return;
+    writer_.join();  // Its writes, and write_threw_, are seen from here on.
+    if (write_threw_ || !os_) failed_ = true;
+  }
+  void hand_over() {
+    wait();
+    if (buf_.empty() || failed_) {
+      buf_.clear();
+      return;
+    }
+    std::swap(buf_, in_flight_);
+    buf_.clear();
+    writer_ = std::thread([this] {
+      try {
+        os_.write(in_flight_.data(), static_cast<std::streamsize>(in_flight_.size()));
+      } catch (...) {
+        write_threw_ = true;  // A stream set to throw: failed all the same.
+      }
+    });
+  }
+
   std::ostream& os_;
-  std::string buf_;
+  std::string buf_;        // Being filled by the caller.
+  std::string in_flight_;  // Being written by writer_.
+  std::thread writer_;
+  bool write_threw_ = false;  // Set by writer_ only, read after joining it.
+  bool failed_ = false;       // Read and set by the caller's thread only.
 };
 
 }  // namespace tin::io::detail
