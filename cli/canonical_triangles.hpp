@@ -23,8 +23,8 @@ namespace tin::cli {
 // fields of the slot at its place in that count order (each thread over
 // every slot, for the least indices of its half; the neighbour fields are
 // free once the slots are taken over, and there are at least as many slots
-// as finite triangles). Then
-// each least index's few triangles (two on average) are sorted by the next
+// as finite triangles). As they are read out (each_block()), each least
+// index's few triangles (two on average) are sorted by the next
 // index, which tells them apart: only one has the directed edge from the
 // least corner to it. Beside the slots this holds 4 bytes per output index.
 // The random reads of the output indices are independent of each other, so

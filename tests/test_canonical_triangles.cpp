@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "canonical_triangles.hpp"
@@ -90,6 +91,19 @@ TEST(CanonicalTriangles, AfterRemovalsAndInsertions) {
   std::mt19937_64 random(5);
   std::shuffle(order.begin(), order.end(), random);
   const Triangles expected = expected_list(tin, order);
+  EXPECT_EQ(canonical(std::move(tin), order), expected);
+}
+
+// A least index with more triangles than a block: the centre of a circle,
+// first in the output, has one per point on it.
+TEST(CanonicalTriangles, ALeastIndexWithThousandsOfTriangles) {
+  std::vector<Point2> points = {{0, 0}};
+  for (int k = 0; k < 9000; ++k) points.push_back({std::cos(k * 0.000698), std::sin(k * 0.000698)});
+  Triangulation tin;
+  const BatchResult batch = tin.insert_batch(points);
+  const std::vector<VertexId> order = input_order(tin, batch);
+  const Triangles expected = expected_list(tin, order);
+  ASSERT_GT(std::count_if(expected.begin(), expected.end(), [](const auto& t) { return t[0] == 0; }), 8000);
   EXPECT_EQ(canonical(std::move(tin), order), expected);
 }
 
