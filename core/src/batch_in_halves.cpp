@@ -155,10 +155,24 @@ std::vector<std::uint32_t> Triangulation::sequence_in_halves(std::span<const Poi
   for (std::size_t k = 0; k < 1023; ++k) sample.push_back(points[k * n / 1023]);
   std::nth_element(sample.begin(), sample.begin() + 511, sample.end(), lexicographically_less);
   const Point2 median = sample[511];
-  std::vector<std::uint32_t> below, above;
-  below.reserve(n / 2 + n / 8);
-  above.reserve(n / 2 + n / 8);
-  for (std::uint32_t i = 0; i < n; ++i) (lexicographically_less(points[i], median) ? below : above).push_back(i);
+  // Each thread splits half the input; the lists are joined in input order,
+  // as one pass would give them.
+  const auto split = [&](std::uint32_t begin, std::uint32_t end, std::size_t room, std::vector<std::uint32_t>& low,
+                         std::vector<std::uint32_t>& high) {
+    low.reserve(room);
+    high.reserve(room);
+    for (std::uint32_t i = begin; i < end; ++i) (lexicographically_less(points[i], median) ? low : high).push_back(i);
+  };
+  std::vector<std::uint32_t> below, above, below_second, above_second;
+  {
+    const auto middle = static_cast<std::uint32_t>(n / 2);
+    std::jthread worker(
+        [&] { split(middle, static_cast<std::uint32_t>(n), n / 4 + n / 16, below_second, above_second); });
+    split(0, middle, n / 2 + n / 8, below, above);  // Room for the other half's too.
+  }
+  below.insert(below.end(), below_second.begin(), below_second.end());
+  above.insert(above.end(), above_second.begin(), above_second.end());
+  below_second = above_second = std::vector<std::uint32_t>();
   left = 0;
   if (below.size() < n / 4 || above.size() < n / 4) return insertion_sequence(points, InsertionOrder::spatial);
   // Each half in its own spatial order, on its own thread, each with a
