@@ -70,7 +70,12 @@ class SlotArray {
       data_[size_++] = value;
       return;
     }
-    grow_by_one(value);
+    // At the end of the built storage: the vector's own growth, which is as
+    // cheap as a push_back is on the hot paths of insertion.
+    if (size_ >= limit_ || !owns_storage()) throw std::length_error(kFull);
+    storage_.push_back(value);
+    data_ = storage_.data();
+    built_ = ++size_;
   }
   void pop_back() { --size_; }
   void clear() { size_ = 0; }
@@ -151,11 +156,6 @@ class SlotArray {
   static constexpr const char* kFull = "tin: a slot array outgrew the slots lent to it, or grew into those it lent";
 
   bool owns_storage() const { return lent_from_ == kUnlimited; }
-  void grow_by_one(const T& value) {
-    if (size_ >= limit_) throw std::length_error(kFull);
-    if (size_ == built_) build_storage(size_ + 1, value);
-    data_[size_++] = value;
-  }
   void reserve_storage(std::size_t count) {
     storage_.reserve(count);
     data_ = storage_.data();
