@@ -52,7 +52,7 @@ class SlotArray {
 
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  // The bytes this array holds (none for a borrowed one), for memory_usage().
+  // The slots its storage has room for (none in a borrowed array), for memory_usage().
   std::size_t capacity() const { return storage_.capacity(); }
   T& operator[](std::size_t i) { return data_[i]; }
   const T& operator[](std::size_t i) const { return data_[i]; }
