@@ -33,6 +33,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <unordered_map>
 #include <utility>
 
 #include "frame_predicates.hpp"
@@ -76,11 +77,14 @@ class BatchInHalves {
  public:
   // One half after its build: which of its slots are marked, and its seam
   // vertices (finite corners of marked triangles) in its own handles.
+  // The marks are a bit per slot and the handles a map: arrays per slot
+  // and per vertex of both halves (5 bytes a point) were alive at the
+  // merge, the build's peak, for a seam of O(sqrt n) points.
   struct Seam {
-    std::vector<std::uint8_t> marked;          // Per slot of the half: live and not kept.
+    std::vector<bool> marked;                  // Per slot of the half: live and not kept.
     std::vector<TriangleId> marked_triangles;  // Those slots.
     std::vector<VertexId> vertices;            // Their finite corners, each once.
-    std::vector<VertexId> seam_vertex;         // Per vertex of the half: its handle in D(S), or none.
+    std::unordered_map<std::uint32_t, VertexId> seam_vertex;  // Per one of those: its handle in D(S).
   };
 
   // Marks the half's triangles that may reach across `line`: a flood from a
@@ -93,11 +97,11 @@ class BatchInHalves {
   // in D(P) whatever the test would say. The flood costs the seam, not n.
   static void mark(const Triangulation& half, double line, bool keep_left, const Point2& outside, Seam& seam) {
     const FramePredicates frame(half.points_);
-    seam.marked.assign(half.triangles_.size(), 0);
-    seam.seam_vertex.assign(half.points_.size(), VertexId::none());
-    std::vector<std::uint8_t> seen(half.triangles_.size(), 0);
+    seam.marked.assign(half.triangles_.size(), false);
+    seam.seam_vertex.clear();
+    std::vector<bool> seen(half.triangles_.size(), false);
     std::vector<TriangleId> stack = {half.walk(outside, half.last_triangle_, nullptr).triangle};
-    seen[stack.front().value()] = 1;
+    seen[stack.front().value()] = true;
     while (!stack.empty()) {
       const TriangleId t = stack.back();
       stack.pop_back();
@@ -107,15 +111,14 @@ class BatchInHalves {
       if (!frame_triangle &&
           circle_clear_of_line(frame.point(v[0]), frame.point(v[1]), frame.point(v[2]), line, keep_left))
         continue;
-      seam.marked[t.value()] = 1;
+      seam.marked[t.value()] = true;
       seam.marked_triangles.push_back(t);
       for (VertexId corner : v)
-        if (!Triangulation::is_frame(corner) && seam.seam_vertex[corner.value()].is_none()) {
-          seam.seam_vertex[corner.value()] = VertexId(0);  // Listed; its D(S) handle comes later.
+        // Listed once; its D(S) handle comes later.
+        if (!Triangulation::is_frame(corner) && seam.seam_vertex.try_emplace(corner.value()).second)
           seam.vertices.push_back(corner);
-        }
       for (TriangleId u : half.triangles_[t.value()].neighbours)
-        if (!u.is_none() && !seen[u.value()]) seen[u.value()] = 1, stack.push_back(u);
+        if (!u.is_none() && !seen[u.value()]) seen[u.value()] = true, stack.push_back(u);
     }
   }
 
@@ -300,7 +303,7 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     }
   }
   auto seam_handle = [](const Seam& side, VertexId v) {
-    return Triangulation::is_frame(v) ? v : side.seam_vertex[v.value()];
+    return Triangulation::is_frame(v) ? v : side.seam_vertex.at(v.value());
   };
 
   // The walls between kept and marked triangles, and the triangles of D(S)
