@@ -583,6 +583,48 @@ TEST(WriteMesh, FromASourceTheSameBytesAsFromAView) {
   ::unsetenv("SOURCE_DATE_EPOCH");
 }
 
+// A mesh handed out in blocks of `block` elements.
+class InBlocks final : public MeshSource {
+ public:
+  InBlocks(const Mesh& mesh, std::size_t block) : mesh_(mesh), block_(block) {}
+  std::size_t vertex_count() const override { return mesh_.vertices.size(); }
+  std::size_t triangle_count() const override { return mesh_.triangles.size(); }
+  void each_vertex_block(const std::function<void(VertexBlock)>& take) const override {
+    for (std::size_t k = 0; k < mesh_.vertices.size(); k += block_)
+      take(VertexBlock(mesh_.vertices).subspan(k, std::min(block_, mesh_.vertices.size() - k)));
+  }
+  void each_triangle_block(const std::function<void(TriangleBlock)>& take) const override {
+    for (std::size_t k = 0; k < mesh_.triangles.size(); k += block_)
+      take(TriangleBlock(mesh_.triangles).subspan(k, std::min(block_, mesh_.triangles.size() - k)));
+  }
+
+ private:
+  const Mesh& mesh_;
+  std::size_t block_;
+};
+
+TEST(WriteMesh, ABinaryPlyOfManyWriteBlocksIsTheSameInBlocksOfAnySize) {
+  // 5.6 MB of records: the writer's 1 MiB blocks are filled from slices of
+  // the source's blocks, whatever their size (one element, 16384 as
+  // tin build hands out, or the whole mesh at once).
+  Mesh mesh;
+  for (std::uint32_t k = 0; k < 120000; ++k)
+    mesh.vertices.push_back({k * 0.1 + 1e-7, -1.0 / (k + 3), std::ldexp(double(k), -40)});
+  for (std::uint32_t k = 0; k + 2 < 120000; ++k) mesh.triangles.push_back({k, k + 1, (k * 7919u + 2) % 120000u});
+  TempDir dir;
+  write_mesh(dir / "view.ply", mesh.view());
+  const std::string bytes = read_text(dir / "view.ply");
+  const std::size_t header = bytes.find("end_header\n") + 11;
+  EXPECT_EQ(bytes.size(), header + 120000 * 24 + 119998 * 13);
+  expect_bit_identical(read_mesh(dir / "view.ply"), mesh);
+  write_mesh(dir / "one.ply", OneByOne(mesh), MeshFormat::ply);
+  EXPECT_EQ(read_text(dir / "one.ply"), bytes);
+  for (const std::size_t block : {std::size_t(16384), std::size_t(43691), std::size_t(1) << 20}) {
+    write_mesh(dir / "blocks.ply", InBlocks(mesh, block), MeshFormat::ply);
+    EXPECT_EQ(read_text(dir / "blocks.ply"), bytes) << block;
+  }
+}
+
 TEST(WriteMeshErrors, ABadSourceElementLeavesTheTargetUntouched) {
   TempDir dir;
   const fs::path path = dir / "m.ply";

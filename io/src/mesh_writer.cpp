@@ -173,27 +173,38 @@ void append_records(std::string& out, std::span<const Record> records, std::size
   }
 }
 
+// Appends the records in slices that fit the writer's block, handing each
+// full block over: its two buffers then never grow past what they reserved
+// (a source's block of 16384 vertices is 384 KiB; appended whole, it
+// doubled both buffers, 4 MiB at the build's peak). False once the stream
+// has failed.
+template <class Record, class Encode>
+bool append_in_blocks(BlockWriter& w, std::span<const Record> records, std::size_t size, Encode&& encode) {
+  while (!records.empty()) {
+    const std::size_t count = std::min(records.size(), std::max<std::size_t>(1, w.room() / size));
+    append_records(w.buffer(), records.first(count), size, encode);
+    records = records.subspan(count);
+    if (!w.maybe_flush()) return false;
+  }
+  return true;
+}
+
 // Binary PLY: 24 bytes per vertex, 13 per triangle, about a third of the
 // ASCII size and no number formatting at all.
 void write_ply_binary(std::ostream& os, const MeshSource& mesh) {
   BlockWriter w(os);
-  std::string& b = w.buffer();
-  b += ply_header(mesh, "binary_little_endian");
+  w.buffer() += ply_header(mesh, "binary_little_endian");
   bool ok = true;
   mesh.each_vertex_block([&](MeshSource::VertexBlock block) {
-    if (!ok) return;
-    append_records(b, block, 24, [](const std::array<double, 3>& v, char* at) {
-      for (int i = 0; i < 3; ++i) store_little_endian(at + 8 * i, v[i]);
-    });
-    ok = w.maybe_flush();
+    ok = ok && append_in_blocks(w, block, 24, [](const std::array<double, 3>& v, char* at) {
+           for (int i = 0; i < 3; ++i) store_little_endian(at + 8 * i, v[i]);
+         });
   });
   mesh.each_triangle_block([&](MeshSource::TriangleBlock block) {
-    if (!ok) return;
-    append_records(b, block, 13, [](const std::array<std::uint32_t, 3>& t, char* at) {
-      at[0] = '\3';
-      for (int i = 0; i < 3; ++i) store_little_endian(at + 1 + 4 * i, static_cast<std::int32_t>(t[i]));
-    });
-    ok = w.maybe_flush();
+    ok = ok && append_in_blocks(w, block, 13, [](const std::array<std::uint32_t, 3>& t, char* at) {
+           at[0] = '\3';
+           for (int i = 0; i < 3; ++i) store_little_endian(at + 1 + 4 * i, static_cast<std::int32_t>(t[i]));
+         });
   });
   if (ok) w.flush();
 }

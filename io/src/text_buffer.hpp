@@ -39,14 +39,16 @@ inline void append_uint(std::string& out, std::uint64_t v) {
 class BlockWriter {
  public:
   explicit BlockWriter(std::ostream& os) : os_(os) {
-    buf_.reserve(block_size + 256);
-    in_flight_.reserve(block_size + 256);
+    buf_.reserve(capacity);
+    in_flight_.reserve(capacity);
   }
   BlockWriter(const BlockWriter&) = delete;
   BlockWriter& operator=(const BlockWriter&) = delete;
   ~BlockWriter() { wait(); }
 
   std::string& buffer() { return buf_; }
+  // Bytes that fit in the buffer before it outgrows its reserve.
+  std::size_t room() const { return buf_.size() < capacity ? capacity - buf_.size() : 0; }
 
   // Call after each record; hands the block over once it is full. Returns
   // false once the stream has failed, so callers can stop early.
@@ -63,6 +65,7 @@ class BlockWriter {
 
  private:
   static constexpr std::size_t block_size = std::size_t{1} << 20;
+  static constexpr std::size_t capacity = block_size + 256;  // Reserved by both buffers.
 
   void wait() {
     if (!writer_.joinable()) return;
