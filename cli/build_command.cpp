@@ -9,6 +9,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "arguments.hpp"
 #include "command_options.hpp"
 #include "commands.hpp"
@@ -109,6 +113,19 @@ DuplicatePolicy parse_duplicates(const std::string& name) {
   throw UsageError("--duplicates takes keep-first, keep-last, average or error, not '" + name + "'");
 }
 
+// The build allocates a few arrays of n entries and frees them as it goes
+// (the parsed records, the halves' sequences). glibc raises its mmap
+// threshold to the size of each large block freed, up to 32 MiB, so the next
+// arrays below that size come from its heaps, where freed memory stays
+// resident: at 10^6 points 10 MiB stayed so in the second thread's heap,
+// a tenth of the peak. A fixed threshold keeps every large array mapped on
+// its own, returned to the system when freed.
+void return_large_blocks_when_freed() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
+}
+
 // "line 2" when both points are in the same file, else "other.xyz:2".
 std::string other_point(const MergedInput& in, std::size_t point, std::size_t other) {
   if (in.input_of(point) == in.input_of(other)) return "line " + std::to_string(in.lines[other]);
@@ -122,6 +139,7 @@ int build_command(const std::vector<std::string>& raw) {
     std::fputs(build_usage().c_str(), stdout);
     return 0;
   }
+  return_large_blocks_when_freed();
   std::set<std::string> valued = point_input_option_names();
   valued.insert({"output", "locate", "order", "seed", "threads", "duplicates", "output-format"});
   const Arguments args(expand_optional_utm_zone(raw), with_geographic_valued_options(valued),
