@@ -52,6 +52,24 @@ void Triangulation::release_triangle(TriangleId t) {
   if (watch_slots_) written_slots_.push_back(t);
 }
 
+// What release_triangle(t) then make_triangle(a, b, c) taking t back off the
+// free list would do, with the neighbours left to the caller: the same
+// records of changes, without the list (rewrites_in_place() only).
+inline void Triangulation::remake_triangle(TriangleId t, VertexId a, VertexId b, VertexId c) {
+  assert(!dag_ && !buckets_);
+  if (options_.record_changes) {
+    if (triangle_made_in_update_.size() <= t.value()) triangle_made_in_update_.resize(triangles_.size(), 0);
+    if (triangle_made_in_update_[t.value()] != update_number_ && is_finite(t)) destroyed_in_update_.push_back(t);
+    triangle_made_in_update_[t.value()] = update_number_;
+    created_in_update_.push_back(t);
+  }
+  triangles_[t.value()].vertices = {a, b, c};
+  if (watch_slots_) written_slots_.push_back(t);
+  ++stats_.triangles_created;
+  ++changes_in_update_;
+  last_triangle_ = t;
+}
+
 // Points the neighbour `outer` (if any) that faced `old` at `replacement`.
 void Triangulation::relink(TriangleId outer, TriangleId old, TriangleId replacement) {
   if (outer.is_none()) return;
@@ -88,13 +106,16 @@ void Triangulation::split_triangle(TriangleId t, VertexId p) {
   const TriangleId across_b = triangles_[t.value()].neighbours[(first + 1) % 3];
   const TriangleId across_c = triangles_[t.value()].neighbours[(first + 2) % 3];
   journal_->record({Change::Kind::split_triangle, {p, a, b, c}});
-  const TriangleId t0 = make_triangle(p, a, b);
+  const bool in_place = rewrites_in_place();
+  // In place, (p, a, b) takes t's slot and keeps its neighbour across ab.
+  const TriangleId t0 = in_place ? t : make_triangle(p, a, b);
+  if (in_place) remake_triangle(t, p, a, b);
   const TriangleId t1 = make_triangle(p, b, c);
   const TriangleId t2 = make_triangle(p, c, a);
   triangles_[t0.value()].neighbours = {across_c, t1, t2};
   triangles_[t1.value()].neighbours = {across_a, t2, t0};
   triangles_[t2.value()].neighbours = {across_b, t0, t1};
-  relink(across_c, t, t0);
+  if (!in_place) relink(across_c, t, t0);
   relink(across_a, t, t1);
   relink(across_b, t, t2);
   if (!is_frame(a)) vertex_triangle_[a.value()] = t0;
@@ -105,7 +126,7 @@ void Triangulation::split_triangle(TriangleId t, VertexId p) {
   const TriangleId old[] = {t};
   const TriangleId created[] = {t0, t1, t2};
   redistribute(old, created, p);
-  release_triangle(t);
+  if (!in_place) release_triangle(t);
   // SwapTest(ab), SwapTest(bc), SwapTest(ca), in that order.
   pending_swap_tests_.push_back(t2);
   pending_swap_tests_.push_back(t1);
@@ -194,6 +215,21 @@ std::array<TriangleId, 2> Triangulation::flip_edge(TriangleId t, int i) {
   const TriangleId u_os2 = triangles_[u.value()].neighbours[(j + 2) % 3];
   journal_->record({Change::Kind::flip, {s1, s2, w, o}});
 
+  if (rewrites_in_place()) {
+    // (w, s1, o) takes t's slot back and (w, o, s2) u's: each keeps one of
+    // its outer neighbours, and only the other two are relinked.
+    const TriangleId first = t, second = u;
+    remake_triangle(first, w, s1, o);
+    remake_triangle(second, w, o, s2);
+    triangles_[first.value()].neighbours = {u_s1o, second, t_ws1};
+    triangles_[second.value()].neighbours = {u_os2, t_s2w, first};
+    relink(u_s1o, u, first);
+    relink(t_s2w, t, second);
+    for (VertexId v : {w, s1, o})
+      if (!is_frame(v)) vertex_triangle_[v.value()] = first;
+    if (!is_frame(s2)) vertex_triangle_[s2.value()] = second;
+    return {first, second};
+  }
   const TriangleId first = make_triangle(w, s1, o);
   const TriangleId second = make_triangle(w, o, s2);
   triangles_[first.value()].neighbours = {u_s1o, second, t_ws1};

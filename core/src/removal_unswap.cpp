@@ -137,8 +137,9 @@ void Triangulation::unswap_star(VertexId p) {
 
 // The flips and the merge of the plan, as unswap_star() would make them, in
 // one pass. The slots follow the free list exactly as make_triangle() and
-// release_triangle() would move it (a flip takes two slots and gives back the
-// two star triangles it replaced; a merge takes one or two and gives back the
+// release_triangle() would move it (a flip rewrites the two star triangles
+// it replaces in place, or with the history DAG or buckets takes two slots
+// and gives those two back; a merge takes one or two and gives back the
 // last three or four), so the triangle arrays, the free list and the
 // vertices' triangles come out identical and later updates cannot tell the
 // two apart; only the k - 3 intermediate triangles are never written.
@@ -190,13 +191,18 @@ void Triangulation::rewrite_star(VertexId p) {
     const auto& c = cells[cell].corner;
     return c[0] == position ? 0 : (c[1] == position ? 1 : 2);
   };
+  const bool flips_in_place = rewrites_in_place();
   for (const RemovalScratch::Swap& swap : scratch.swaps) {
-    // flip_edge(pxy) makes (x, y, z) then (x, z, p), and releases pxy, pyz.
-    const TriangleId cell_slot = take_slot(), star_slot = take_slot();
+    // flip_edge(pxy) makes (x, y, z) then (x, z, p): in place, in the slots
+    // of pxy and pyz; else off the free list, releasing pxy and pyz.
+    TriangleId cell_slot = live_fan[swap.x], star_slot = live_fan[swap.y];
+    if (!flips_in_place) {
+      cell_slot = take_slot(), star_slot = take_slot();
+      free_triangles_.push_back(live_fan[swap.x]);
+      free_triangles_.push_back(live_fan[swap.y]);
+    }
     slot_of_cell[swap.cell] = cell_slot;
     rotation[swap.cell] = rotation_of(swap.cell, swap.x);
-    free_triangles_.push_back(live_fan[swap.x]);
-    free_triangles_.push_back(live_fan[swap.y]);
     live_fan[swap.x] = star_slot;
     journal_->record({Change::Kind::flip, {gamma[swap.y], p, gamma[swap.x], gamma[swap.z]}});
     // flip_edge() points x, y and z at the cell; x and z lie on the edge

@@ -368,7 +368,13 @@ class Triangulation {
   TriangleId walk_start(const Point2& p) const;  // Near p from walk_starts_, else the last triangle.
   void rebuild_walk_starts();
   Location classify(TriangleId t, const Point2& p) const;
+  // Whether a split or a flip writes its first triangle into the slot it
+  // replaces (release_triangle() then make_triangle() taking that slot back)
+  // instead of taking slots off the free list: not for the history DAG and
+  // the buckets, which map old slots to new ones while both are alive.
+  bool rewrites_in_place() const { return !dag_ && !buckets_; }
   TriangleId make_triangle(VertexId a, VertexId b, VertexId c);
+  void remake_triangle(TriangleId t, VertexId a, VertexId b, VertexId c);  // In place: see rewrites_in_place().
   void release_triangle(TriangleId t);
   int index_of_neighbour(TriangleId t, TriangleId u) const;
   void relink(TriangleId outer, TriangleId old, TriangleId replacement);
