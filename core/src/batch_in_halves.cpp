@@ -153,11 +153,15 @@ bool Triangulation::builds_in_halves(InsertionOrder order, std::size_t count) co
 std::vector<std::uint32_t> Triangulation::sequence_in_halves(std::span<const Point2> points, std::size_t& left) {
   const std::size_t n = points.size();
   // The median of a stride through the input. It needs only to balance the
-  // halves: a sorted input gives its quantiles, a shuffled one a sample.
-  std::vector<Point2> sample;
-  for (std::size_t k = 0; k < 1023; ++k) sample.push_back(points[k * n / 1023]);
-  std::nth_element(sample.begin(), sample.begin() + 511, sample.end(), lexicographically_less);
-  const Point2 median = sample[511];
+  // halves: a sorted input gives its quantiles, a shuffled one a sample,
+  // whose median misses by about 0.5/sqrt(size) of n (with 1023 points, the
+  // halves of 10^7 uniform ones were 4.79 and 5.21 million, and the larger
+  // took up to 0.3 s longer to build: now 0.2% of n).
+  const std::size_t size = std::min<std::size_t>(n, 65535);
+  std::vector<Point2> sample(size);
+  for (std::size_t k = 0; k < size; ++k) sample[k] = points[k * n / size];
+  std::nth_element(sample.begin(), sample.begin() + size / 2, sample.end(), lexicographically_less);
+  const Point2 median = sample[size / 2];
   // Each thread splits half the input; the lists are joined in input order,
   // as one pass would give them.
   const auto split = [&](std::uint32_t begin, std::uint32_t end, std::size_t room, std::vector<std::uint32_t>& low,
