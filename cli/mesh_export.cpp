@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <thread>
 #include <vector>
 
 #include "chunks_in_order.hpp"
@@ -10,10 +11,19 @@ namespace tin::cli {
 
 namespace {
 
-// Per vertex slot, its output index: k for vertex_order[k].
+// Per vertex slot, its output index: k for vertex_order[k]. The writes are
+// random (the output follows the input, the slots the insertion): two
+// threads make them, each for half the indices, to distinct slots.
 std::vector<std::uint32_t> index_of_vertices(std::span<const VertexId> vertex_order, std::size_t slots) {
   std::vector<std::uint32_t> index(slots, 0);
-  for (std::size_t k = 0; k < vertex_order.size(); ++k) index[vertex_order[k].value()] = static_cast<std::uint32_t>(k);
+  const auto scatter = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) index[vertex_order[k].value()] = static_cast<std::uint32_t>(k);
+  };
+  const std::size_t middle = vertex_order.size() / 2;
+  {
+    std::jthread other([&] { scatter(middle, vertex_order.size()); });
+    scatter(0, middle);
+  }
   return index;
 }
 

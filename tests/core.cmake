@@ -14,9 +14,10 @@ tin_add_test(test_stored_slots SOURCES test_stored_slots.cpp LIBS tin_core)
 tin_add_test(test_batch_taken_over SOURCES test_batch_taken_over.cpp LIBS tin_core)
 # The batch built as two halves on two threads, and the canonical order the
 # mesh writers put triangles in (cli/canonical_triangles.hpp, also on two
-# threads, and cli/chunks_in_order.hpp): scripts/test.sh runs both under
-# ThreadSanitizer too.
+# threads, with cli/mesh_export.hpp and cli/chunks_in_order.hpp):
+# scripts/test.sh runs both under ThreadSanitizer too.
 tin_add_test(test_batch_in_halves SOURCES test_batch_in_halves.cpp LIBS tin_core)
 tin_add_test(test_canonical_triangles SOURCES test_canonical_triangles.cpp ${PROJECT_SOURCE_DIR}/cli/canonical_triangles.cpp
-  LIBS tin_core)
-target_include_directories(test_canonical_triangles PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+  ${PROJECT_SOURCE_DIR}/cli/mesh_export.cpp LIBS tin_core)
+# The mesh types of tin_io are headers only, and the sanitizer builds have no tin_io.
+target_include_directories(test_canonical_triangles PRIVATE ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/io/include)

@@ -2,8 +2,9 @@
 // every finite triangle exactly once, counter-clockwise from its least output
 // index, sorted by that index and then by the next, from slots taken over
 // from the triangulation; the same list for a build on one thread or two and
-// after edits. And the chunks the writers gather on two threads
-// (cli/chunks_in_order.hpp), handed over in order.
+// after edits. The mesh handed to the writers (cli/mesh_export.hpp). And
+// the chunks the writers gather on two threads (cli/chunks_in_order.hpp),
+// handed over in order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 
 #include "canonical_triangles.hpp"
 #include "chunks_in_order.hpp"
+#include "mesh_export.hpp"
 #include "triangulation_fixtures.hpp"
 
 namespace tin {
@@ -126,6 +128,47 @@ TEST(CanonicalTriangles, GridAndHalvesGiveTheSameList) {
   const Triangles expected = expected_list(serial, serial_order);
   EXPECT_EQ(canonical(std::move(serial), serial_order), expected);
   EXPECT_EQ(canonical(std::move(halves), halves_order), expected);
+}
+
+// The mesh the writers take (cli/mesh_export.hpp): vertex k is order[k]'s
+// point and elevation, bit for bit, and the triangles are the canonical
+// list, its output indices scattered and its vertices gathered on two
+// threads; elevations from z_of_vertex when given.
+TEST(TriangulationMesh, TheVerticesInOrderAndTheCanonicalList) {
+  const std::vector<Point2> points = testing::uniform_points(70000, 12);
+  std::vector<double> z(points.size());
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::ldexp(double(i), -20) - 1.0 / 3;
+  Triangulation tin;
+  const BatchResult batch = tin.insert_batch(points, z);
+  std::vector<VertexId> order = input_order(tin, batch);
+  std::mt19937_64 random(6);
+  std::shuffle(order.begin(), order.end(), random);
+  const Triangles expected = expected_list(tin, order);
+  std::vector<std::array<double, 3>> expected_vertices;
+  std::vector<double> z_of_vertex(tin.vertex_slot_count());
+  for (const VertexId v : order) {
+    expected_vertices.push_back({tin.point(v).x, tin.point(v).y, tin.elevation(v)});
+    z_of_vertex[v.value()] = -tin.elevation(v);
+  }
+  Triangulation twin;
+  twin.insert_batch(points, z);
+  for (const bool own_z : {true, false}) {
+    const cli::TriangulationMesh mesh(std::move(own_z ? tin : twin), order,
+                                      own_z ? std::span<const double>() : z_of_vertex);
+    std::vector<std::array<double, 3>> vertices;
+    mesh.each_vertex_block([&](io::MeshSource::VertexBlock block) { vertices.insert(vertices.end(), block.begin(), block.end()); });
+    Triangles triangles;
+    mesh.each_triangle_block([&](io::MeshSource::TriangleBlock block) { triangles.insert(triangles.end(), block.begin(), block.end()); });
+    ASSERT_EQ(vertices.size(), expected_vertices.size());
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      ASSERT_EQ(vertices[k][0], expected_vertices[k][0]) << k;
+      ASSERT_EQ(vertices[k][1], expected_vertices[k][1]) << k;
+      ASSERT_EQ(vertices[k][2], own_z ? expected_vertices[k][2] : -expected_vertices[k][2]) << k;
+    }
+    EXPECT_EQ(mesh.vertex_count(), order.size());
+    EXPECT_EQ(mesh.triangle_count(), expected.size());
+    EXPECT_EQ(triangles, expected);
+  }
 }
 
 TEST(ChunksInOrder, EveryChunkOnceInOrder) {
