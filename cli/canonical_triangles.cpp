@@ -5,6 +5,8 @@
 #include <thread>
 #include <tuple>
 
+#include "chunks_in_order.hpp"
+
 namespace tin::cli {
 
 namespace {
@@ -80,38 +82,37 @@ CanonicalTriangles::CanonicalTriangles(std::vector<Triangulation::TriangleRecord
 }
 
 void CanonicalTriangles::each_block(const std::function<void(Block)>& take) const {
-  // Each least index's triangles are sorted by their second index here, as
-  // they are read out, by insertion: there are a few (a separate pass over
-  // the slots cost 0.2 s at 10^7 points).
+  // Chunks of least indices read out on two threads (the read of every
+  // slot is the write's largest pass), handed over in order in blocks of at
+  // most 4096. Each least index's triangles are sorted by their second index
+  // as they are read (the third never decides: an edge from the least index
+  // is in one triangle): a few, by insertion; the many of a fan's centre, by
+  // std::sort (a separate pass over the slots cost 0.2 s at 10^7 points).
+  using Triangles = std::vector<std::array<std::uint32_t, 3>>;
   constexpr std::size_t block_size = 4096;
-  std::array<std::array<std::uint32_t, 3>, block_size> block;
-  std::vector<std::array<std::uint32_t, 3>> large;  // A least index with more triangles than a block.
-  std::size_t count = 0;
-  std::size_t first = 0;
-  for (std::size_t k = 0; k + 1 < end_.size(); ++k) {
-    const std::size_t triangles = end_[k] - first;
-    if (triangles > block_size) {
-      if (count > 0) take(Block(block.data(), count)), count = 0;
-      large.clear();
-      for (std::size_t i = first; i < end_[k]; ++i)
-        large.push_back({std::uint32_t(k), slots_[i].neighbours[0].value(), slots_[i].neighbours[1].value()});
-      std::sort(large.begin(), large.end());
-      for (std::size_t i = 0; i < large.size(); i += block_size)
-        take(Block(large.data() + i, std::min(block_size, large.size() - i)));
-    } else {
-      if (count + triangles > block_size) take(Block(block.data(), count)), count = 0;
-      const std::size_t start = count;
+  constexpr std::size_t indices_per_chunk = std::size_t(1) << 14;
+  const auto fill = [&](std::size_t low, std::size_t high, Triangles& out) {
+    out.clear();
+    std::size_t first = low == 0 ? 0 : end_[low - 1];
+    for (std::size_t k = low; k < high; ++k) {
+      const std::size_t start = out.size();
       for (std::size_t i = first; i < end_[k]; ++i) {
         const std::array<std::uint32_t, 3> t = {std::uint32_t(k), slots_[i].neighbours[0].value(),
                                                 slots_[i].neighbours[1].value()};
-        std::size_t j = count++;
-        for (; j > start && block[j - 1][1] > t[1]; --j) block[j] = block[j - 1];
-        block[j] = t;
+        std::size_t j = out.size();
+        out.push_back(t);
+        if (end_[k] - first > 32) continue;
+        for (; j > start && out[j - 1][1] > t[1]; --j) out[j] = out[j - 1];
+        out[j] = t;
       }
+      if (end_[k] - first > 32) std::sort(out.begin() + std::ptrdiff_t(start), out.end());
+      first = end_[k];
     }
-    first = end_[k];
-  }
-  if (count > 0) take(Block(block.data(), count));
+  };
+  chunks_in_order<Triangles>(end_.size() - 1, indices_per_chunk, fill, [&](const Triangles& chunk) {
+    for (std::size_t i = 0; i < chunk.size(); i += block_size)
+      take(Block(chunk.data() + i, std::min(block_size, chunk.size() - i)));
+  });
 }
 
 }  // namespace tin::cli
