@@ -94,6 +94,7 @@ void CanonicalTriangles::each_block(const std::function<void(Block)>& take) cons
   const auto fill = [&](std::size_t low, std::size_t high, Triangles& out) {
     out.clear();
     std::size_t first = low == 0 ? 0 : end_[low - 1];
+    out.reserve(end_[high - 1] - first);  // Exactly, where growth would double it (the build's peak at 10^6).
     for (std::size_t k = low; k < high; ++k) {
       const std::size_t start = out.size();
       for (std::size_t i = first; i < end_[k]; ++i) {
