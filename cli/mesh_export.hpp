@@ -29,8 +29,9 @@ io::Mesh export_mesh(Triangulation&& tin, std::span<const VertexId> vertex_order
 // with elevation z_of_vertex[its slot] when z_of_vertex is not empty
 // (duplicates merged by keep-last or average); the triangles in the
 // canonical order. Beside the triangulation's arrays it holds 4 bytes per
-// vertex, and while the vertices are handed over, two chunks gathered on two
-// threads. vertex_order must list every live vertex.
+// vertex, and while the vertices (the triangles) are handed over, chunks of
+// them gathered (read out) on two threads. vertex_order must list every
+// live vertex.
 class TriangulationMesh final : public io::MeshSource {
  public:
   TriangulationMesh(Triangulation&& tin, std::span<const VertexId> vertex_order, std::span<const double> z_of_vertex);
