@@ -26,7 +26,7 @@ bool is_finite(const Triangulation::TriangleRecord& r) {
 
 }  // namespace
 
-CanonicalTriangles::CanonicalTriangles(std::vector<Triangulation::TriangleRecord>&& slots,
+CanonicalTriangles::CanonicalTriangles(Triangulation::TriangleSlots&& slots,
                                        std::span<const std::uint32_t> index_of_vertex, std::size_t vertex_count)
     : slots_(std::move(slots)), end_(vertex_count + 1, 0) {
   // The corners as output indices from the least, each thread over half the slots.

@@ -37,7 +37,7 @@ class CanonicalTriangles {
   // Takes the triangle slots over (Triangulation::into_arrays).
   // index_of_vertex gives each live vertex slot's output index, all below
   // vertex_count.
-  CanonicalTriangles(std::vector<Triangulation::TriangleRecord>&& slots,
+  CanonicalTriangles(Triangulation::TriangleSlots&& slots,
                      std::span<const std::uint32_t> index_of_vertex, std::size_t vertex_count);
 
   std::size_t size() const { return size_; }
@@ -45,7 +45,7 @@ class CanonicalTriangles {
   void each_block(const std::function<void(Block)>& take) const;
 
  private:
-  std::vector<Triangulation::TriangleRecord> slots_;  // Triangle k's second and third indices in slot k's neighbours.
+  Triangulation::TriangleSlots slots_;  // Triangle k's second and third indices in slot k's neighbours.
   std::vector<std::uint32_t> end_;  // Per least index: where its triangles end (they start where the previous end).
   std::size_t size_ = 0;
 };

@@ -141,7 +141,7 @@ class MapDirectory : public KeyDirectory {
 Triangulation reopened(const Triangulation& t, Options options) {
   std::vector<Point2> points;
   std::vector<double> z;
-  std::vector<Triangulation::TriangleRecord> records;
+  Triangulation::TriangleSlots records;
   for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v) points.push_back(t.point(VertexId(v))), z.push_back(t.elevation(VertexId(v)));
   for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s) {
     const TriangleId id(s);

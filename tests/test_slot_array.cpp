@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -12,6 +13,7 @@
 
 #include "tin/ids.hpp"
 #include "tin/slot_array.hpp"
+#include "tin/triangulation.hpp"
 
 namespace tin {
 namespace {
@@ -102,10 +104,14 @@ TEST(SlotArray, LendsSlotsInUse) {
   EXPECT_EQ(owner.size(), 11u);
 }
 
-TEST(SlotArray, LendsStorageBeyondItsEndAndTakesItBack) {
-  SlotArray<TriangleId> owner;
+// With either allocator: std::allocator builds a stretch lent beyond the
+// end value-initialized, LentSlotAllocator leaves it unbuilt; the borrower
+// writes each slot before it reads it, and the gap is filled with none.
+template <class Allocator>
+void lend_beyond_the_end_and_take_back() {
+  SlotArray<TriangleId, Allocator> owner;
   owner.push_back(TriangleId(1));
-  SlotArray<TriangleId> borrowed = owner.lend(5, 3);
+  SlotArray<TriangleId, Allocator> borrowed = owner.lend(5, 3);
   EXPECT_TRUE(borrowed.empty());
   const TriangleId* stretch = borrowed.data();
   // The lender still grows up to the lent offset, and no further.
@@ -118,9 +124,9 @@ TEST(SlotArray, LendsStorageBeyondItsEndAndTakesItBack) {
   EXPECT_EQ(borrowed.data(), stretch);  // It never moved.
   borrowed.pop_back();
   // Moving the lender keeps the stretch where it is.
-  SlotArray<TriangleId> lender(std::move(owner));
+  SlotArray<TriangleId, Allocator> lender(std::move(owner));
   EXPECT_THROW(lender.lend(10, 1), std::logic_error);  // One stretch at a time.
-  SlotArray<TriangleId> stranger;
+  SlotArray<TriangleId, Allocator> stranger;
   stranger.push_back(TriangleId(7));
   EXPECT_THROW(lender.take_back(std::move(stranger)), std::logic_error);
   lender.take_back(std::move(borrowed));
@@ -131,6 +137,27 @@ TEST(SlotArray, LendsStorageBeyondItsEndAndTakesItBack) {
   EXPECT_EQ(lender.data() + 5, stretch);
   lender.push_back(TriangleId(8));  // Free to grow again.
   EXPECT_EQ(lender[7], TriangleId(8));
+}
+
+TEST(SlotArray, LendsStorageBeyondItsEndAndTakesItBack) {
+  lend_beyond_the_end_and_take_back<std::allocator<TriangleId>>();
+  lend_beyond_the_end_and_take_back<LentSlotAllocator<TriangleId>>();
+}
+
+// LentSlotAllocator differs from std::allocator only for the tag: a vector
+// with it value-initializes, copies and moves as usual.
+TEST(SlotArray, ALentSlotVectorIsAVectorOtherwise) {
+  Triangulation::TriangleSlots slots(3);
+  for (const auto& record : slots)
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(record.vertices[i].is_none() && record.neighbours[i].is_none());
+  slots.resize(5, {{VertexId(1), VertexId(2), VertexId(3)}, {TriangleId(4), TriangleId(5), TriangleId(6)}});
+  const Triangulation::TriangleSlots copy = slots;
+  ASSERT_EQ(copy.size(), 5u);
+  EXPECT_TRUE(copy[2].vertices[0].is_none());
+  EXPECT_EQ(copy[4].neighbours[2], TriangleId(6));
+  SlotArray<Triangulation::TriangleRecord, LentSlotAllocator<Triangulation::TriangleRecord>> adopted(std::move(slots));
+  EXPECT_EQ(adopted.size(), 5u);
+  EXPECT_EQ(std::move(adopted).release()[3].vertices[1], VertexId(2));
 }
 
 TEST(SlotArray, RefusesAStretchAcrossTheEndOfTheSlotsInUse) {

@@ -18,7 +18,7 @@ struct Slots {
   using Record = Triangulation::TriangleRecord;
   std::vector<Point2> points;
   std::vector<double> elevations;
-  std::vector<Record> records;
+  Triangulation::TriangleSlots records;
 
   static Record dead() {
     return {{VertexId::none(), VertexId::none(), VertexId::none()}, {TriangleId::none(), TriangleId::none(), TriangleId::none()}};

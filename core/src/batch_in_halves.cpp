@@ -254,8 +254,9 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   if (release_input) release_input();
   right.points_ = whole.points_.lend(left, right_count);
   right.vertex_triangle_ = whole.vertex_triangle_.lend(left, right_count);
-  // This builds the whole's triangle storage up to the right half's end
-  // (after the input is gone: the peak).
+  // This allocates the whole's triangle storage up to the right half's end
+  // (after the input is gone: the peak), left unbuilt (LentSlotAllocator):
+  // each half's first writes touch its own pages, on its own thread.
   const Triangulation::TriangleRecord root = right.triangles_[0];
   right.triangles_ = whole.triangles_.lend(base, right_slots);
   right.triangles_.push_back(root);

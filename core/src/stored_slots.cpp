@@ -41,8 +41,7 @@ Triangulation::Arrays Triangulation::into_arrays(Triangulation&& tin) {
 }
 
 std::optional<Triangulation> Triangulation::open_slots(Options options, std::vector<Point2> points,
-                                                       std::vector<double> elevations,
-                                                       std::vector<TriangleRecord> triangles,
+                                                       std::vector<double> elevations, TriangleSlots triangles,
                                                        std::string* problem) {
   if (elevations.size() != points.size())
     return refuse(problem, points.size(), " vertex slots but ", elevations.size(), " elevations");

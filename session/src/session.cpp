@@ -295,7 +295,7 @@ void Session::load(bool journal) {
     std::vector<Point2> points(vertex_slots);
     std::vector<double> elevations(vertex_slots);
     memory->fid_of_vertex.assign(vertex_slots, 0);
-    std::vector<Triangulation::TriangleRecord> records(triangle_slots);
+    Triangulation::TriangleSlots records(triangle_slots);
     auto read_pages = [&](SlotKind kind, std::size_t slots, std::size_t bytes, auto&& each_slot) {
       std::size_t expected_page = 0;
       site_.read_slot_pages(kind, [&](std::uint32_t page, std::span<const std::uint8_t> data) {

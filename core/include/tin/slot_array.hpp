@@ -6,8 +6,9 @@
 // 10^7 points the copy was a quarter of a gigabyte at the peak.
 //
 // The storage is a std::vector whose elements may run ahead of the slots in
-// use (size()): a stretch lent beyond size() is built, value-initialized,
-// before it is lent, so that the borrower only assigns to live objects. A
+// use (size()): a stretch lent beyond size() is built before it is lent,
+// so that the borrower only assigns to live objects: value-initialized, or
+// with LentSlotAllocator left as the allocation gave it (see there). A
 // borrowed array owns nothing and cannot outgrow its stretch; the lender
 // cannot grow into it while it is out. Either one's push_back past its limit
 // throws std::length_error instead of writing over the other's slots.
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <type_traits>
@@ -24,7 +26,41 @@
 
 namespace tin {
 
+// An allocator like std::allocator but for one thing: a slot built from
+// the tag LeaveUnbuilt is left as the allocation gave it. SlotArray::lend()
+// builds a stretch beyond the slots in use that way, so that the borrower's
+// first writes touch its pages, on the borrower's thread: value-initializing
+// the 480 MB of triangle slots that a batch of 10^7 points built in halves
+// lends its right half took 0.37 s on one thread before both halves
+// started. Its slots are objects of an implicit-lifetime type, created by
+// the allocation; each is written before it is read (a borrower fills its
+// slots by push_back, and take_back() fills the lender's gap).
+struct LeaveUnbuilt {};
+
 template <class T>
+struct LentSlotAllocator {
+  using value_type = T;
+  LentSlotAllocator() = default;
+  template <class U>
+  LentSlotAllocator(const LentSlotAllocator<U>&) noexcept {}
+  T* allocate(std::size_t count) { return std::allocator<T>().allocate(count); }
+  void deallocate(T* slots, std::size_t count) noexcept { std::allocator<T>().deallocate(slots, count); }
+  template <class U>
+  void construct(U*, LeaveUnbuilt) noexcept {
+    static_assert(std::is_trivially_copyable_v<U> && std::is_trivially_destructible_v<U>);
+  }
+  template <class U, class... Args>
+    requires(!(std::is_same_v<std::remove_cvref_t<Args>, LeaveUnbuilt> || ...))
+  void construct(U* slot, Args&&... args) {
+    ::new (static_cast<void*>(slot)) U(std::forward<Args>(args)...);
+  }
+  template <class U>
+  friend bool operator==(const LentSlotAllocator&, const LentSlotAllocator<U>&) noexcept {
+    return true;
+  }
+};
+
+template <class T, class Allocator = std::allocator<T>>
 class SlotArray {
   static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>,
                 "slots are copied and abandoned as bytes");
@@ -32,14 +68,16 @@ class SlotArray {
  public:
   using value_type = T;
 
+  using Storage = std::vector<T, Allocator>;
+
   SlotArray() = default;
-  explicit SlotArray(std::vector<T>&& slots) { *this = std::move(slots); }
+  explicit SlotArray(Storage&& slots) { *this = std::move(slots); }
   SlotArray(SlotArray&& other) noexcept { swap(other); }
   SlotArray& operator=(SlotArray&& other) noexcept {
     SlotArray(std::move(other)).swap(*this);
     return *this;
   }
-  SlotArray& operator=(std::vector<T>&& slots) {
+  SlotArray& operator=(Storage&& slots) {
     SlotArray adopted;
     adopted.storage_ = std::move(slots);
     adopted.data_ = adopted.storage_.data();
@@ -104,10 +142,10 @@ class SlotArray {
 
   // The slots of this array as a std::vector, without a copy (this array
   // must own its storage and have nothing lent). It is left empty.
-  std::vector<T> release() && {
+  Storage release() && {
     if (!owns_storage() || lent_count_ > 0) throw std::logic_error("tin: a lent or borrowed slot array released");
     storage_.resize(size_);
-    std::vector<T> slots = std::move(storage_);
+    Storage slots = std::move(storage_);
     *this = SlotArray();
     return slots;
   }
@@ -123,7 +161,7 @@ class SlotArray {
     if (!owns_storage() || lent_count_ > 0) throw std::logic_error("tin: a slot array lent twice, or a borrowed one lent");
     const bool in_use = offset + count <= size_;
     if (!in_use && offset < size_) throw std::logic_error("tin: lent slots straddle the end of those in use");
-    if (offset + count > built_) build_storage(offset + count, T{});
+    if (offset + count > built_) build_lent_storage(offset + count);
     SlotArray borrowed;
     borrowed.data_ = data_ + offset;
     borrowed.size_ = in_use ? count : 0;
@@ -168,6 +206,20 @@ class SlotArray {
     data_ = storage_.data();
     built_ = count;
   }
+  // The same for a stretch to lend: value-initialized, or left unbuilt by
+  // LentSlotAllocator (a slot at a time: a range insert would also have to
+  // compile assignments from the tag).
+  void build_lent_storage(std::size_t count) {
+    if constexpr (std::is_same_v<Allocator, LentSlotAllocator<T>>) {
+      if (!owns_storage()) throw std::length_error(kFull);
+      if (count > storage_.capacity()) reserve_storage(std::max(count, 2 * storage_.capacity()));
+      while (storage_.size() < count) storage_.emplace_back(LeaveUnbuilt{});
+      data_ = storage_.data();
+      built_ = count;
+    } else {
+      build_storage(count, T{});
+    }
+  }
   void swap(SlotArray& other) noexcept {
     storage_.swap(other.storage_);
     std::swap(data_, other.data_);
@@ -180,7 +232,7 @@ class SlotArray {
     std::swap(lent_in_use_, other.lent_in_use_);
   }
 
-  std::vector<T> storage_;  // Empty in a borrowed array.
+  Storage storage_;  // Empty in a borrowed array.
   T* data_ = nullptr;
   std::size_t size_ = 0;               // Slots in use.
   std::size_t built_ = 0;              // Slots constructed in the storage (a borrowed array's length).

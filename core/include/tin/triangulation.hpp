@@ -279,6 +279,10 @@ class Triangulation {
     std::array<VertexId, 3> vertices;
     std::array<TriangleId, 3> neighbours;
   };
+  // The triangle slots as a vector: a std::vector whose allocator lets the
+  // batch built in halves lend storage it has not written (slot_array.hpp);
+  // otherwise the same as with std::allocator.
+  using TriangleSlots = std::vector<TriangleRecord, LentSlotAllocator<TriangleRecord>>;
 
   // --- Handing the arrays over ---------------------------------------------
   // The slots of a triangulation that is no longer needed, taken over instead
@@ -290,7 +294,7 @@ class Triangulation {
   struct Arrays {
     std::vector<Point2> points;
     std::vector<double> elevations;
-    std::vector<TriangleRecord> triangles;
+    TriangleSlots triangles;
   };
   static Arrays into_arrays(Triangulation&& tin);
 
@@ -313,8 +317,7 @@ class Triangulation {
   // exact in-circle tests).
   // The arrays are taken over (a caller that keeps its own passes copies).
   static std::optional<Triangulation> open_slots(Options options, std::vector<Point2> points,
-                                                 std::vector<double> elevations,
-                                                 std::vector<TriangleRecord> triangles,
+                                                 std::vector<double> elevations, TriangleSlots triangles,
                                                  std::string* problem = nullptr);
   // For such a store, while watching: the triangle slots whose records were
   // written (made, reused, released, or given a new neighbour) since the
@@ -418,7 +421,7 @@ class Triangulation {
   std::size_t live_vertex_count_ = 0;
 
   // Triangles, indexed by TriangleId.
-  SlotArray<TriangleRecord> triangles_;
+  SlotArray<TriangleRecord, LentSlotAllocator<TriangleRecord>> triangles_;
   std::vector<TriangleId> free_triangles_;     // Dead slots, reused first (they are warm in cache).
   TriangleId last_triangle_;                   // Start of the next walk.
 
