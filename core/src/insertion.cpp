@@ -215,32 +215,25 @@ std::array<TriangleId, 2> Triangulation::flip_edge(TriangleId t, int i) {
   const TriangleId u_os2 = triangles_[u.value()].neighbours[(j + 2) % 3];
   journal_->record({Change::Kind::flip, {s1, s2, w, o}});
 
-  if (rewrites_in_place()) {
-    // (w, s1, o) takes t's slot back and (w, o, s2) u's: each keeps one of
-    // its outer neighbours, and only the other two are relinked.
-    const TriangleId first = t, second = u;
-    remake_triangle(first, w, s1, o);
-    remake_triangle(second, w, o, s2);
-    triangles_[first.value()].neighbours = {u_s1o, second, t_ws1};
-    triangles_[second.value()].neighbours = {u_os2, t_s2w, first};
-    relink(u_s1o, u, first);
-    relink(t_s2w, t, second);
-    for (VertexId v : {w, s1, o})
-      if (!is_frame(v)) vertex_triangle_[v.value()] = first;
-    if (!is_frame(s2)) vertex_triangle_[s2.value()] = second;
-    return {first, second};
+  // In place, (w, s1, o) takes t's slot and (w, o, s2) u's: each keeps one
+  // of its outer neighbours, and only the other two are relinked.
+  const bool in_place = rewrites_in_place();
+  if (in_place) {
+    remake_triangle(t, w, s1, o);
+    remake_triangle(u, w, o, s2);
   }
-  const TriangleId first = make_triangle(w, s1, o);
-  const TriangleId second = make_triangle(w, o, s2);
+  const TriangleId first = in_place ? t : make_triangle(w, s1, o);
+  const TriangleId second = in_place ? u : make_triangle(w, o, s2);
   triangles_[first.value()].neighbours = {u_s1o, second, t_ws1};
   triangles_[second.value()].neighbours = {u_os2, t_s2w, first};
   relink(u_s1o, u, first);
-  relink(u_os2, u, second);
-  relink(t_ws1, t, first);
+  if (!in_place) relink(u_os2, u, second);
+  if (!in_place) relink(t_ws1, t, first);
   relink(t_s2w, t, second);
   for (VertexId v : {w, s1, o})
     if (!is_frame(v)) vertex_triangle_[v.value()] = first;
   if (!is_frame(s2)) vertex_triangle_[s2.value()] = second;
+  if (in_place) return {first, second};
   if (dag_) {
     // Both old triangles are covered by the new pair, split by the line w-o.
     dag_->split_two(dag_->leaf_of(t), w, o, first, second);

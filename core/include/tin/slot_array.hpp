@@ -161,7 +161,12 @@ class SlotArray {
     if (!owns_storage() || lent_count_ > 0) throw std::logic_error("tin: a slot array lent twice, or a borrowed one lent");
     const bool in_use = offset + count <= size_;
     if (!in_use && offset < size_) throw std::logic_error("tin: lent slots straddle the end of those in use");
-    if (offset + count > built_) build_lent_storage(offset + count);
+    if (offset + count > built_) {
+      if constexpr (std::is_same_v<Allocator, LentSlotAllocator<T>>)
+        build_storage(offset + count, LeaveUnbuilt{});
+      else
+        build_storage(offset + count, T{});
+    }
     SlotArray borrowed;
     borrowed.data_ = data_ + offset;
     borrowed.size_ = in_use ? count : 0;
@@ -198,27 +203,20 @@ class SlotArray {
     storage_.reserve(count);
     data_ = storage_.data();
   }
-  // Constructs the storage's elements up to `count` (only an owner grows).
-  void build_storage(std::size_t count, const T& value) {
+  // Constructs the storage's elements up to `count` (only an owner grows),
+  // each from `value`: a T, or with LentSlotAllocator the tag LeaveUnbuilt
+  // (a slot at a time: a range insert would also have to compile
+  // assignments from the tag).
+  template <class Value>
+  void build_storage(std::size_t count, const Value& value) {
     if (!owns_storage()) throw std::length_error(kFull);
     if (count > storage_.capacity()) reserve_storage(std::max(count, 2 * storage_.capacity()));
-    storage_.resize(count, value);
+    if constexpr (std::is_same_v<Value, LeaveUnbuilt>)
+      while (storage_.size() < count) storage_.emplace_back(value);
+    else
+      storage_.resize(count, value);
     data_ = storage_.data();
     built_ = count;
-  }
-  // The same for a stretch to lend: value-initialized, or left unbuilt by
-  // LentSlotAllocator (a slot at a time: a range insert would also have to
-  // compile assignments from the tag).
-  void build_lent_storage(std::size_t count) {
-    if constexpr (std::is_same_v<Allocator, LentSlotAllocator<T>>) {
-      if (!owns_storage()) throw std::length_error(kFull);
-      if (count > storage_.capacity()) reserve_storage(std::max(count, 2 * storage_.capacity()));
-      while (storage_.size() < count) storage_.emplace_back(LeaveUnbuilt{});
-      data_ = storage_.data();
-      built_ = count;
-    } else {
-      build_storage(count, T{});
-    }
   }
   void swap(SlotArray& other) noexcept {
     storage_.swap(other.storage_);
