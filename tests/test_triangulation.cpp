@@ -60,6 +60,23 @@ TEST(Triangulation, ValidAfterEveryOnlineInsertion) {
     }
 }
 
+// The history DAG of an online build (issue 10's goal: at most 150 bytes a
+// vertex; a 32-byte record for each of the nine nodes a vertex adds on
+// average took 300). Nodes are words inside their siblings' group, which
+// holds the test that chooses among them: about 80 bytes a vertex.
+TEST(Triangulation, TheHistoryDagOfAnOnlineBuildTakesUnder150BytesAVertex) {
+  Options options;
+  options.locate = LocateMethod::history_dag;
+  options.max_versions = 0;  // The journal's bytes are counted as history too.
+  Triangulation t(options);
+  for (const Point2& p : testing::uniform_points(50000, 7)) t.insert(p);
+  ASSERT_EQ(t.vertex_count(), 50000u);
+  const double per_vertex = double(t.memory_usage().history_bytes) / double(t.vertex_count());
+  EXPECT_LT(per_vertex, 150.0);
+  EXPECT_GT(per_vertex, 60.0);  // The nodes themselves: nine a vertex, four bytes each, and their tests.
+  expect_valid(t);
+}
+
 TEST(Triangulation, ValidAfterEveryInsertionOnAGrid) {
   // Every unit cell is cocircular and every row collinear: the hard case for ties.
   for (LocateMethod method : kMethods) {

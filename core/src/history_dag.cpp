@@ -5,29 +5,35 @@
 namespace tin {
 
 HistoryDag::Descent HistoryDag::locate(const FramePredicates& predicates, const Point2& q) const {
-  NodeId node = 0;
+  Word w = word(0);
   std::uint32_t depth = 0;
+  // The children's groups lie far apart in the store (made later, by other
+  // updates): start loading them while this level's test runs.
+  auto prefetch_group = [&](Word child) {
+    if (kind(child) != Kind::leaf) detail::prefetch(&units_[target(child)]);
+  };
   for (;;) {
-    const Node& n = nodes_[node];
-    if (n.split == Split::leaf) return {TriangleId(n.next[0]), depth};
-    // The children lie far apart in the node store (made later, by other
-    // insertions): start loading them while this level's test runs.
-    detail::prefetch(&nodes_[n.next[0]]);
-    if (n.split != Split::one) detail::prefetch(&nodes_[n.next[1]]);
-    if (n.split == Split::three_fan) detail::prefetch(&nodes_[n.next[2]]);
-    if (n.split == Split::one) {
-      node = n.next[0];
-    } else if (n.split == Split::two_fan) {
+    const Kind k = kind(w);
+    if (k == Kind::leaf) return {TriangleId(target(w)), depth};
+    const Unit* group = &units_[target(w)];
+    if (k == Kind::one) {
+      w = group[0].w[0];
+    } else if (k == Kind::two_fan) {
+      const auto& [p, y, right, left] = group[0].w;
+      prefetch_group(right);
+      prefetch_group(left);
       // The first child lies right of the ray p->y (closed: a tie may go either way).
-      node = predicates.orient(n.apex, n.corners[0], q) != Sign::positive ? n.next[0] : n.next[1];
+      w = predicates.orient(VertexId(p), VertexId(y), q) != Sign::positive ? right : left;
     } else {
       // Wedges (p, a, b), (p, b, c), (p, c, a) between the rays to a, b, c;
       // p is strictly inside abc, so each wedge is narrower than a half-plane.
-      const auto& [a, b, c] = n.corners;
-      if (predicates.orient(n.apex, b, q) != Sign::positive)
-        node = predicates.orient(n.apex, a, q) != Sign::negative ? n.next[0] : n.next[2];
+      const auto& [p, a, b, c] = group[0].w;
+      const auto& children = group[1].w;
+      for (int i = 0; i < 3; ++i) prefetch_group(children[i]);
+      if (predicates.orient(VertexId(p), VertexId(b), q) != Sign::positive)
+        w = predicates.orient(VertexId(p), VertexId(a), q) != Sign::negative ? children[0] : children[2];
       else
-        node = predicates.orient(n.apex, c, q) != Sign::positive ? n.next[1] : n.next[2];
+        w = predicates.orient(VertexId(p), VertexId(c), q) != Sign::positive ? children[1] : children[2];
     }
     ++depth;
   }

@@ -36,7 +36,6 @@ TriangleId Triangulation::make_triangle(VertexId a, VertexId b, VertexId c) {
     triangle_made_in_update_[t.value()] = update_number_;
     created_in_update_.push_back(t);
   }
-  if (dag_) dag_->add_leaf(t, {a, b, c});
   return t;
 }
 
@@ -122,7 +121,7 @@ void Triangulation::split_triangle(TriangleId t, VertexId p) {
   if (!is_frame(b)) vertex_triangle_[b.value()] = t1;
   if (!is_frame(c)) vertex_triangle_[c.value()] = t2;
   vertex_triangle_[p.value()] = t0;
-  if (dag_) dag_->split_three(dag_->leaf_of(t), p, {a, b, c}, {t0, t1, t2});
+  if (dag_) dag_->replace(t, {a, b, c}, dag_->add_three_fan(p, {a, b, c}, {t0, t1, t2}));
   const TriangleId old[] = {t};
   const TriangleId created[] = {t0, t1, t2};
   redistribute(old, created, p);
@@ -180,8 +179,8 @@ void Triangulation::split_edge(TriangleId t, int i, VertexId p) {
   if (!is_frame(c)) vertex_triangle_[c.value()] = td;
   vertex_triangle_[p.value()] = ta;
   if (dag_) {
-    dag_->split_two(dag_->leaf_of(t), p, c, tc, td);  // (p, b, c) right of p->c, (p, c, a) left.
-    dag_->split_two(dag_->leaf_of(u), p, d, ta, tb);  // (p, a, d) right of p->d, (p, d, b) left.
+    dag_->replace(t, {c, a, b}, dag_->add_two_fan(p, c, tc, td));  // (p, b, c) right of p->c, (p, c, a) left.
+    dag_->replace(u, {d, b, a}, dag_->add_two_fan(p, d, ta, tb));  // (p, a, d) right of p->d, (p, d, b) left.
   }
   const TriangleId old[] = {t, u};
   const TriangleId created[] = {ta, tb, tc, td};
@@ -236,8 +235,9 @@ std::array<TriangleId, 2> Triangulation::flip_edge(TriangleId t, int i) {
   if (in_place) return {first, second};
   if (dag_) {
     // Both old triangles are covered by the new pair, split by the line w-o.
-    dag_->split_two(dag_->leaf_of(t), w, o, first, second);
-    dag_->split_two(dag_->leaf_of(u), w, o, first, second);
+    const HistoryDag::Word children = dag_->add_two_fan(w, o, first, second);
+    dag_->replace(t, {w, s1, s2}, children);
+    dag_->replace(u, {o, s2, s1}, children);
   }
   const TriangleId old[] = {t, u};
   const TriangleId created[] = {first, second};

@@ -85,8 +85,10 @@ void Triangulation::merge_triangle(VertexId p) {
   relink(across_ca, star[2], merged);
   for (VertexId v : {a, b, c})
     if (!is_frame(v)) vertex_triangle_[v.value()] = merged;
-  if (dag_)
-    for (TriangleId t : star) dag_->merge_into(dag_->leaf_of(t), merged);
+  if (dag_) {
+    const HistoryDag::Word children = dag_->add_one(merged);
+    for (int i = 0; i < 3; ++i) dag_->replace(star[i], {p, corner[i], corner[(i + 1) % 3]}, children);
+  }
   const TriangleId created[] = {merged};
   redistribute(star, created, VertexId::none());
   for (TriangleId t : star) release_triangle(t);
@@ -128,10 +130,11 @@ void Triangulation::merge_edge(VertexId p, VertexId a, VertexId b) {
     if (!is_frame(v)) vertex_triangle_[v.value()] = upper;
   if (!is_frame(d)) vertex_triangle_[d.value()] = lower;
   if (dag_) {
-    dag_->merge_into(dag_->leaf_of(star[0]), lower);
-    dag_->merge_into(dag_->leaf_of(star[1]), lower);
-    dag_->merge_into(dag_->leaf_of(star[2]), upper);
-    dag_->merge_into(dag_->leaf_of(star[3]), upper);
+    const HistoryDag::Word below = dag_->add_one(lower), above = dag_->add_one(upper);
+    dag_->replace(star[0], {p, a, d}, below);
+    dag_->replace(star[1], {p, d, b}, below);
+    dag_->replace(star[2], {p, b, c}, above);
+    dag_->replace(star[3], {p, c, a}, above);
   }
   const TriangleId created[] = {upper, lower};
   redistribute(star, created, VertexId::none());

@@ -17,7 +17,6 @@ namespace tin {
 
 Triangulation::Triangulation(Options options)
     : options_(options), random_(options.seed), journal_(std::make_unique<Journal>(options.max_versions)) {
-  if (options_.locate == LocateMethod::history_dag) dag_ = std::make_unique<HistoryDag>();
   if (options_.locate == LocateMethod::bucketing) buckets_ = std::make_unique<PointBuckets>();
   if (options_.locate == LocateMethod::walk) walk_starts_ = std::make_unique<WalkStarts>();
   // The root: the frame's triangle, which contains the whole plane.
@@ -26,6 +25,7 @@ Triangulation::Triangulation(Options options)
   last_triangle_ = make_triangle(FramePredicates::frame_vertex(0), FramePredicates::frame_vertex(1),
                                  FramePredicates::frame_vertex(2));
   options_.record_changes = record;
+  if (options_.locate == LocateMethod::history_dag) dag_ = std::make_unique<HistoryDag>(last_triangle_);
   stats_.triangles_created = 0;
 }
 
@@ -42,6 +42,7 @@ void Triangulation::clear_mesh() {
   revertible_insertion_ = VertexId::none();
   last_triangle_ = make_triangle(FramePredicates::frame_vertex(0), FramePredicates::frame_vertex(1),
                                  FramePredicates::frame_vertex(2));
+  if (dag_) dag_ = std::make_unique<HistoryDag>(last_triangle_);
 }
 
 Triangulation::~Triangulation() = default;
@@ -280,7 +281,6 @@ void Triangulation::relabel_vertex(VertexId from, VertexId to) {
     auto& v = triangles_[t.value()].vertices;
     const int k = v[0] == from ? 0 : (v[1] == from ? 1 : 2);
     v[k] = to;
-    if (dag_) dag_->rename_leaf_corner(t, from, to);
     if (watch_slots_) written_slots_.push_back(t);
     t = triangles_[t.value()].neighbours[(k + 1) % 3];  // The next triangle counter-clockwise around the vertex.
   } while (t != start);

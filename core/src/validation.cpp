@@ -86,26 +86,54 @@ ValidationReport Triangulation::validate() const {
   // Euler's formula for the frame's triangulation: n + 3 vertices, a hull of 3.
   if (live_triangles != 2 * live_vertices + 1)
     problem(live_triangles, " live triangles, Euler's formula wants ", 2 * live_vertices + 1);
-  // The history DAG ends in the live triangles: each live slot's leaf names
-  // that slot and its triangle (up to rotation).
-  if (dag_)
-    for (std::uint32_t s = 0; s < triangles_.size(); ++s) {
-      const TriangleId t(s);
-      if (!is_live(t)) continue;
-      const HistoryDag::NodeId id = dag_->leaf_of(t);
-      if (id >= dag_->size()) {
+  // The history DAG ends in the live triangles: each live slot's node is a
+  // leaf naming that slot, each is reached from the root once, and the
+  // triangle there is the one its group says (its corners by position: a
+  // vertex that handed its place to an equal point is still named in the
+  // groups, with the same (x, y)).
+  if (dag_) {
+    for (std::uint32_t s = 0; s < triangles_.size(); ++s)
+      if (is_live(TriangleId(s)) && !dag_->has_leaf(TriangleId(s)))
         problem("triangle ", s, " has no leaf in the history DAG");
-        continue;
+    auto same = [&](VertexId named, VertexId mesh) {
+      return named == mesh || (!is_frame(named) && !is_frame(mesh) && points_[named.value()] == points_[mesh.value()]);
+    };
+    // Whether the triangle of `slot` has the edge from u to v counter-clockwise.
+    auto has_edge = [&](std::uint32_t slot, VertexId u, VertexId v) {
+      const auto& c = triangles_[slot].vertices;
+      for (int k = 0; k < 3; ++k)
+        if (same(u, c[k]) && same(v, c[(k + 1) % 3])) return true;
+      return false;
+    };
+    std::size_t leaves = 0;
+    auto leaf = [&](HistoryDag::Word w, auto&& fits) {
+      if (HistoryDag::kind(w) != HistoryDag::Kind::leaf) return;
+      ++leaves;
+      const std::uint32_t slot = HistoryDag::target(w);
+      if (slot >= triangles_.size() || !is_live(TriangleId(slot)) || dag_->leaf_of(TriangleId(slot)) == HistoryDag::kNoNode)
+        problem("a leaf of the history DAG names slot ", slot, ", which is not live");
+      else if (!fits(slot))
+        problem("the triangle in slot ", slot, " is not the one its group in the history DAG says");
+    };
+    leaf(dag_->root(), [](std::uint32_t) { return true; });
+    dag_->for_each_group([&](HistoryDag::Kind kind, const HistoryDag::Unit* group) {
+      const auto& w = group[0].w;
+      auto vertex = [&](int k) { return VertexId(w[k]); };
+      if (kind == HistoryDag::Kind::three_fan) {
+        for (int k = 0; k < 3; ++k)
+          leaf(group[1].w[k], [&](std::uint32_t slot) {
+            return has_edge(slot, vertex(0), vertex(1 + k)) && has_edge(slot, vertex(1 + k), vertex(1 + (k + 1) % 3));
+          });
+      } else if (kind == HistoryDag::Kind::two_fan) {
+        leaf(w[2], [&](std::uint32_t slot) { return has_edge(slot, vertex(1), vertex(0)); });
+        leaf(w[3], [&](std::uint32_t slot) { return has_edge(slot, vertex(0), vertex(1)); });
+      } else {
+        leaf(w[0], [](std::uint32_t) { return true; });
       }
-      const HistoryDag::Node& leaf = dag_->node(id);
-      const auto& v = triangles_[s].vertices;
-      const auto& c = leaf.corners;
-      const bool same = (c[0] == v[0] && c[1] == v[1] && c[2] == v[2]) ||
-                        (c[0] == v[1] && c[1] == v[2] && c[2] == v[0]) ||
-                        (c[0] == v[2] && c[1] == v[0] && c[2] == v[1]);
-      if (leaf.split != HistoryDag::Split::leaf || leaf.next[0] != s || !same)
-        problem("triangle ", s, " and its leaf ", id, " in the history DAG disagree");
-    }
+    });
+    if (leaves != live_triangles)
+      problem("the history DAG reaches ", leaves, " leaves, there are ", live_triangles, " live triangles");
+  }
   return report;
 }
 
