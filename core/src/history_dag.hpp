@@ -244,7 +244,10 @@ class HistoryDag {
   // Units in chunks of 2^14 (256 KiB): the graph only grows (but for
   // revert()), and a vector's doubling would leave up to half its capacity
   // unused; the chunk table stays small enough to live in cache. A group
-  // never straddles two chunks, so its units are contiguous.
+  // never straddles two chunks, so its units are contiguous. A chunk is left
+  // unwritten (every word is written before it is read): each triangulation
+  // with a DAG has one, small ones too, and the experiments make thousands
+  // (zeroing the earlier 2 MB chunks was 75% of `tin experiments --quick`).
   class UnitStore {
    public:
     Unit& operator[](std::size_t i) { return chunks_[i >> kShift][i & kMask]; }
@@ -256,7 +259,7 @@ class HistoryDag {
     std::size_t append(std::size_t count) {
       if ((size_ & kMask) + count > (std::size_t(1) << kShift)) size_ = (size_ | kMask) + 1;  // Skip a chunk's last unit.
       if (((size_ + count - 1) >> kShift) >= chunks_.size())
-        chunks_.push_back(std::make_unique<Unit[]>(std::size_t(1) << kShift));
+        chunks_.push_back(std::make_unique_for_overwrite<Unit[]>(std::size_t(1) << kShift));
       const std::size_t first = size_;
       size_ += count;
       return first;
