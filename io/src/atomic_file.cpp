@@ -70,12 +70,32 @@ class FdStreambuf : public std::streambuf {
       }
       p += w;
       n -= static_cast<std::size_t>(w);
+      written_ += static_cast<std::size_t>(w);
     }
+    start_writeback();
     return true;
+  }
+
+  // The file is fsync'ed before the rename; left to then, the disk writes of
+  // a large output (500 MB for 10^7 points) all wait in that call, after the
+  // last byte is made. Asking the kernel to start writing each 8 MiB as it
+  // is written lets the disk work while the rest is made: the fsync of a
+  // 500 MB file went from 0.23-0.28 s to under 0.02 here. Only a hint, so
+  // its errors are not checked (the fsync reports any).
+  void start_writeback() {
+#if defined(__linux__)
+    constexpr std::size_t kStep = std::size_t(8) << 20;
+    if (written_ - writeback_from_ < kStep) return;
+    (void)::sync_file_range(fd_, static_cast<off64_t>(writeback_from_), static_cast<off64_t>(written_ - writeback_from_),
+                            SYNC_FILE_RANGE_WRITE);
+    writeback_from_ = written_;
+#endif
   }
 
   int fd_;
   int error_ = 0;
+  std::size_t written_ = 0;         // Bytes written so far.
+  std::size_t writeback_from_ = 0;  // Where the bytes not yet handed to writeback begin.
   char buf_[1 << 16];
 };
 
