@@ -26,9 +26,10 @@
 //   one        [the merged triangle, unused, unused, unused]
 //   the root   [the frame's triangle, unused, unused, unused]  (unit 0)
 //
-// About 80 bytes a vertex for an online build (a split and three swaps on
-// average), where a 32-byte record per node with its decision data made it
-// 9 x 32. Leaves keep no corners: revert() is given the corners of each
+// An online build takes about 92 bytes a vertex, 80 of them in groups (a
+// split and about three swaps a vertex) and the rest in the slots' map to
+// their leaves; a 32-byte record per node, its decision data inside, took
+// 9 x 32 and more. Leaves keep no corners: revert() is given the corners of each
 // leaf it brings back (a checkpoint saves them from the mesh), and a leaf's
 // corners are its mesh triangle's.
 #pragma once
