@@ -82,11 +82,11 @@ class HistoryDag {
   // `children`, which split (a, b, c) at p: the word for their parent.
   Word add_three_fan(VertexId p, const std::array<VertexId, 3>& abc, const std::array<TriangleId, 3>& children) {
     const std::uint32_t unit = add_units(2);
-    Unit* group = &units_[unit];
-    group[0].w = {p.value(), abc[0].value(), abc[1].value(), abc[2].value()};
-    for (int k = 0; k < 3; ++k) set_leaf(4 * (unit + 1) + k, children[k]);
+    units_[unit].w = {p.value(), abc[0].value(), abc[1].value(), abc[2].value()};
+    const Word w = make_word(Kind::three_fan, unit);
+    for (int k = 0; k < 3; ++k) set_leaf(children_of(w).at[k], children[k]);
     nodes_ += 3;
-    return make_word(Kind::three_fan, unit);
+    return w;
   }
 
   // The group of the triangles in slots `right` = (p, x, y) and `left` =
@@ -95,20 +95,21 @@ class HistoryDag {
     const std::uint32_t unit = add_units(1);
     units_[unit].w[0] = p.value();
     units_[unit].w[1] = y.value();
-    set_leaf(4 * unit + 2, right);
-    set_leaf(4 * unit + 3, left);
+    const Word w = make_word(Kind::two_fan, unit);
+    set_leaf(children_of(w).at[0], right);
+    set_leaf(children_of(w).at[1], left);
     nodes_ += 2;
-    return make_word(Kind::two_fan, unit);
+    return w;
   }
 
   // The group of the one triangle in slot `child` that covers its parents
   // (Section 3: the triangles a deletion merges point to the one that
   // replaces them): the word for those parents.
   Word add_one(TriangleId child) {
-    const std::uint32_t unit = add_units(1);
-    set_leaf(4 * unit, child);
+    const Word w = make_word(Kind::one, add_units(1));
+    set_leaf(children_of(w).at[0], child);
     nodes_ += 1;
-    return make_word(Kind::one, unit);
+    return w;
   }
 
   // The live triangle of slot `parent`, with `corners`, was replaced by the
@@ -126,38 +127,21 @@ class HistoryDag {
   template <class VertexMap>
   void adopt(VertexMap vertex_of, const std::vector<std::uint32_t>& slot_of, std::size_t our_slots) {
     node_of_slot_.assign(our_slots, kNoNode);
-    std::vector<bool> seen(units_.size(), false);
-    std::vector<Word> inner;  // Words of inner nodes whose groups are still to map.
-    auto follow = [&](NodeId at) {
+    auto relink = [&](NodeId at) {
       const Word w = word(at);
-      if (kind(w) == Kind::leaf) {
-        set_leaf(at, TriangleId(slot_of[target(w)]));  // Every leaf is live, so slot_of has it.
-      } else if (!seen[target(w)]) {
-        seen[target(w)] = true;
-        inner.push_back(w);
-      }
+      if (kind(w) == Kind::leaf) set_leaf(at, TriangleId(slot_of[target(w)]));  // Every leaf is live, so slot_of has it.
     };
-    auto map = [&](std::uint32_t& v) { v = vertex_of(VertexId(v)).value(); };
-    follow(0);
-    while (!inner.empty()) {
-      const Word w = inner.back();
-      inner.pop_back();
-      Unit* group = &units_[target(w)];
-      switch (kind(w)) {
-        case Kind::three_fan:
-          for (std::uint32_t& v : group[0].w) map(v);
-          for (int k = 0; k < 3; ++k) follow(4 * (target(w) + 1) + k);
-          break;
-        case Kind::two_fan:
-          map(group[0].w[0]);
-          map(group[0].w[1]);
-          follow(4 * target(w) + 2);
-          follow(4 * target(w) + 3);
-          break;
-        case Kind::one: follow(4 * target(w)); break;
-        case Kind::leaf: break;  // Not pushed.
+    relink(0);
+    each_group([&](Word w) {
+      // The vertices of a group's test: a split's four, a swap's two, a merge's none.
+      const int vertices = kind(w) == Kind::three_fan ? 4 : (kind(w) == Kind::two_fan ? 2 : 0);
+      for (int k = 0; k < vertices; ++k) {
+        std::uint32_t& v = units_[target(w)].w[k];
+        v = vertex_of(VertexId(v)).value();
       }
-    }
+      const Children children = children_of(w);
+      for (int k = 0; k < children.count; ++k) relink(children.at[k]);
+    });
   }
 
   // --- Taking back an insertion ------------------------------------------------
@@ -202,27 +186,7 @@ class HistoryDag {
   // group[0] and (for a three-fan) group[1] being its units. For checks.
   template <class Visit>
   void for_each_group(Visit visit) const {
-    std::vector<bool> seen(units_.size(), false);
-    std::vector<Word> inner;
-    auto follow = [&](Word w) {
-      if (kind(w) != Kind::leaf && !seen[target(w)]) {
-        seen[target(w)] = true;
-        inner.push_back(w);
-      }
-    };
-    follow(word(0));
-    while (!inner.empty()) {
-      const Word w = inner.back();
-      inner.pop_back();
-      const Unit* group = &units_[target(w)];
-      visit(kind(w), group);
-      if (kind(w) == Kind::three_fan)
-        for (int k = 0; k < 3; ++k) follow(group[1].w[k]);
-      else if (kind(w) == Kind::two_fan)
-        for (int k = 2; k < 4; ++k) follow(group[0].w[k]);
-      else
-        follow(group[0].w[0]);
-    }
+    each_group([&](Word w) { visit(kind(w), &units_[target(w)]); });
   }
   // The word of the root node.
   Word root() const { return word(0); }
@@ -241,6 +205,43 @@ class HistoryDag {
   static constexpr std::uint32_t kTargetMask = (std::uint32_t(1) << 30) - 1;
   static Word make_word(Kind kind, std::uint32_t target) { return static_cast<std::uint32_t>(kind) << 30 | target; }
   static Word leaf_word(TriangleId t) { return make_word(Kind::leaf, t.value()); }
+
+  // Where the words of the children of the group `w` names are (the layout above).
+  struct Children {
+    std::array<NodeId, 3> at;
+    int count;
+  };
+  static Children children_of(Word w) {
+    const NodeId first = 4 * target(w);
+    switch (kind(w)) {
+      case Kind::three_fan: return {{first + 4, first + 5, first + 6}, 3};
+      case Kind::two_fan: return {{first + 2, first + 3, 0}, 2};
+      default: return {{first, 0, 0}, 1};  // Kind::one.
+    }
+  }
+
+  // Calls visit(w) once for each group reachable from the root, `w` being a
+  // word that names it (a group may have several parents). The children are
+  // read after the visit, which may rename their leaves.
+  template <class Visit>
+  void each_group(Visit visit) const {
+    std::vector<bool> seen(units_.size(), false);
+    std::vector<Word> inner;  // Words naming groups still to visit.
+    auto follow = [&](Word w) {
+      if (kind(w) != Kind::leaf && !seen[target(w)]) {
+        seen[target(w)] = true;
+        inner.push_back(w);
+      }
+    };
+    follow(word(0));
+    while (!inner.empty()) {
+      const Word w = inner.back();
+      inner.pop_back();
+      visit(w);
+      const Children children = children_of(w);
+      for (int k = 0; k < children.count; ++k) follow(word(children.at[k]));
+    }
+  }
 
   // Units in chunks of 2^14 (256 KiB): the graph only grows (but for
   // revert()), and a vector's doubling would leave up to half its capacity
