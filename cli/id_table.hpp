@@ -1,5 +1,5 @@
 // A hash table from the point ids of an edit script (`tin replay`) to one
-// small value each, laid out for a million ids looked up once an edit.
+// small value each, laid out for a million ids looked up once a command.
 #pragma once
 
 #include <algorithm>
@@ -46,6 +46,9 @@ class IdTable {
     return slots_[at].entry == kNone ? nullptr : &slots_[at].value;
   }
   const Value* find(std::string_view id) const { return const_cast<IdTable*>(this)->find(id); }
+
+  // The entry number of `id`, or kNone when the table has not got it.
+  std::uint32_t entry_of(std::string_view id) const { return slots_[probe(id, hash(id))].entry; }
 
   // A hint that `id` will be looked up soon: its first slot is fetched.
   void prefetch(std::string_view id) const { __builtin_prefetch(&slots_[hash(id) & (slots_.size() - 1)]); }

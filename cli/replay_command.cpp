@@ -47,64 +47,88 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // The vertices a user id has named over time; at most one is live at once
 // (an id removed and added again gets a new vertex; undo may revive the old).
-// One lookup an edit in a flat table (id_table.hpp) that reads one slot for
-// a short id and allocates nothing per id: a node-based hash map reads a
-// bucket and a node (two cache misses at a million ids, a third of a
-// replay's time) and mallocs a node per id; an ordered map costs about twenty
-// scattered string comparisons a lookup. The slot holds the name's newest
-// vertex too, so that the usual lookup (that vertex is the live one) reads
-// no chain of handles.
+// An id is made a name, a number 0, 1, ... in the order ids first appear,
+// in a pass over the whole script before the first edit (name_commands):
+// there the lookups in the table of ids (id_table.hpp, 32 MB at a million
+// ids) depend on nothing else, so the processor overlaps their misses, and
+// the edits then read a name's newest vertex in a dense array of 8 bytes a
+// name, which they prefetch. Looked up during the edits, each lookup's miss
+// came on top of the edit's own (about a fifth of a replay's edit time).
+// The newest vertex is kept beside the name so that the usual lookup (that
+// vertex is the live one) reads no chain of handles.
 class IdRegistry {
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  // A name's newest vertex and its index in handles_ (kNone for both when
-  // no vertex had the name yet).
-  struct Newest {
-    std::uint32_t handle = kNone;
-    VertexId vertex = VertexId::none();
-  };
-  // A name's link to its newest vertex, valid until the next entry(); and
-  // the name's entry number.
-  struct Name {
-    Newest* newest;
-    std::uint32_t entry;
-  };
 
-  explicit IdRegistry(std::size_t expected_names) : names_(expected_names) { handles_.reserve(expected_names); }
-  // The name `id`, made (with no vertex yet) when the id is new.
-  Name entry(std::string_view id) {
-    const auto [newest, entry] = names_.insert(id, Newest{});
-    return {newest, entry};
+  explicit IdRegistry(std::size_t expected_names) : ids_(expected_names) {
+    newest_.reserve(expected_names);
+    handles_.reserve(expected_names);
   }
-  // The newest-vertex link of `id`, or null when no vertex ever had it.
-  const Newest* find(std::string_view id) const { return names_.find(id); }
-  // A hint that `id` will be looked up soon.
-  void prefetch(std::string_view id) const { names_.prefetch(id); }
-  void name(Name name, VertexId v) {
-    handles_.push_back({v, name.newest->handle});
-    *name.newest = {static_cast<std::uint32_t>(handles_.size() - 1), v};
-    if (entry_of_.size() <= v.value()) entry_of_.resize(v.value() + 1, kNone);
-    entry_of_[v.value()] = name.entry;
+  // The name of `id`, made (with no vertex yet) when the id is new.
+  std::uint32_t intern(std::string_view id) {
+    const std::uint32_t name = ids_.insert(id, NoValue{}).second;
+    if (name == newest_.size()) newest_.push_back({});
+    return name;
   }
-  // The name's live vertex, if one of its vertices is live.
-  std::optional<VertexId> live(const Triangulation& tin, const Newest& newest) const {
+  // The name of `id`, or kNone when it has none yet.
+  std::uint32_t find(std::string_view id) const { return ids_.entry_of(id); }
+  // Hints that `id`, and the newest vertex of `name`, will be read soon.
+  void prefetch_id(std::string_view id) const { ids_.prefetch(id); }
+  void prefetch_name(std::uint32_t name) const { __builtin_prefetch(&newest_[name]); }
+
+  void name(std::uint32_t name, VertexId v) {
+    handles_.push_back({v, newest_[name].handle});
+    newest_[name] = {static_cast<std::uint32_t>(handles_.size() - 1), v};
+    if (name_of_vertex_.size() <= v.value()) name_of_vertex_.resize(v.value() + 1, kNone);
+    name_of_vertex_[v.value()] = name;
+  }
+  // The live vertex among those the name has named, if one is live.
+  std::optional<VertexId> live(const Triangulation& tin, std::uint32_t name) const {
+    const Newest& newest = newest_[name];
     if (newest.handle == kNone) return std::nullopt;
     if (tin.is_live(newest.vertex)) return newest.vertex;
     for (std::uint32_t k = handles_[newest.handle].older; k != kNone; k = handles_[k].older)
       if (tin.is_live(handles_[k].vertex)) return handles_[k].vertex;
     return std::nullopt;
   }
-  std::string id_of(VertexId v) const { return std::string(names_.key(entry_of_[v.value()])); }
+  // The id whose name named v (a base point's vertex or an added one).
+  std::string id_of(VertexId v) const { return std::string(ids_.key(name_of_vertex_[v.value()])); }
 
  private:
+  struct NoValue {};  // The table maps an id to its entry number, the name, alone.
+  // A name's newest vertex and its index in handles_ (kNone for both when
+  // no vertex had the name yet).
+  struct Newest {
+    std::uint32_t handle = kNone;
+    VertexId vertex = VertexId::none();
+  };
   struct Handle {
     VertexId vertex;
     std::uint32_t older;  // The name's previous vertex, or kNone.
   };
-  IdTable<Newest> names_;
+  IdTable<NoValue> ids_;
+  std::vector<Newest> newest_;                 // Per name.
   std::vector<Handle> handles_;
-  std::vector<std::uint32_t> entry_of_;  // Per vertex: its name's entry number.
+  std::vector<std::uint32_t> name_of_vertex_;  // Per vertex.
 };
+
+// Per command, the name of its id (IdRegistry::kNone for undo and redo, and
+// for a removal of an id that no base point and no earlier add has named:
+// that one is an unknown id when its turn comes, so a script stops at its
+// first bad line as it would with the lookups made during the edits).
+std::vector<std::uint32_t> name_commands(const std::vector<EditCommand>& commands, IdRegistry& ids) {
+  constexpr std::size_t kAhead = 32;
+  std::vector<std::uint32_t> names(commands.size(), IdRegistry::kNone);
+  for (std::size_t at = 0; at < commands.size(); ++at) {
+    if (at + kAhead < commands.size()) ids.prefetch_id(commands[at + kAhead].id);
+    const EditCommand& command = commands[at];
+    if (command.kind == EditCommand::Kind::add)
+      names[at] = ids.intern(command.id);
+    else if (command.kind == EditCommand::Kind::remove)
+      names[at] = ids.find(command.id);
+  }
+  return names;
+}
 
 }  // namespace
 
@@ -168,23 +192,30 @@ int replay_command(const std::vector<std::string>& raw) {
     }
     for (std::size_t i = 0; i < base.size(); ++i)
       if (!repeated[i]) {
-        ids.name(ids.entry(base.has_ids() ? base.id[i] : std::to_string(base.source_line[i])),
+        ids.name(ids.intern(base.has_ids() ? base.id[i] : std::to_string(base.source_line[i])),
                  batch.vertex_of_input[i]);
         base_vertices.push_back(batch.vertex_of_input[i]);
       }
   }
+  const double base_s = seconds_since(replay_start);
+  const auto names_start = Clock::now();
+  const std::vector<std::uint32_t> name_of_command = name_commands(commands, ids);
+  const double names_s = seconds_since(names_start);
+
+  const auto edits_start = Clock::now();
   std::uint64_t adds = 0, removes = 0, undos = 0, redos = 0;
-  constexpr std::size_t kIdAhead = 6;
+  constexpr std::size_t kNameAhead = 6;
   for (std::size_t at = 0; at < commands.size(); ++at) {
     const EditCommand& command = commands[at];
-    if (at + kIdAhead < commands.size() && !commands[at + kIdAhead].id.empty()) ids.prefetch(commands[at + kIdAhead].id);
+    if (at + kNameAhead < commands.size() && name_of_command[at + kNameAhead] != IdRegistry::kNone)
+      ids.prefetch_name(name_of_command[at + kNameAhead]);
     auto fail = [&](const std::string& reason) {
       throw io::ParseError(script.string(), command.line, reason + " in '" + command.text + "'");
     };
     switch (command.kind) {
       case EditCommand::Kind::add: {
-        const IdRegistry::Name name = ids.entry(command.id);
-        if (ids.live(tin, *name.newest)) fail("duplicate id '" + command.id + "'");
+        const std::uint32_t name = name_of_command[at];
+        if (ids.live(tin, name)) fail("duplicate id '" + command.id + "'");
         // The insertion itself finds an existing vertex at (x, y) and then
         // changes nothing; asking find_vertex first would cost a second walk.
         const InsertResult r = tin.insert({command.x, command.y}, command.z);
@@ -194,10 +225,10 @@ int replay_command(const std::vector<std::string>& raw) {
         break;
       }
       case EditCommand::Kind::remove: {
-        const IdRegistry::Newest* newest = ids.find(command.id);
-        const auto v = newest ? ids.live(tin, *newest) : std::nullopt;
-        if (!v) fail(newest ? "id '" + command.id + "' is not in the TIN (removed or undone)"
-                            : "unknown id '" + command.id + "'");
+        const std::uint32_t name = name_of_command[at];
+        if (name == IdRegistry::kNone) fail("unknown id '" + command.id + "'");
+        const auto v = ids.live(tin, name);
+        if (!v) fail("id '" + command.id + "' is not in the TIN (removed or undone)");
         tin.remove(*v);
         ++removes;
         break;
@@ -228,7 +259,7 @@ int replay_command(const std::vector<std::string>& raw) {
       }
     }
   }
-  const double replay_s = seconds_since(replay_start);
+  const double edits_s = seconds_since(edits_start);
 
   const auto write_start = Clock::now();
   // The base points in file order, then the added points in the order they were added.
@@ -272,7 +303,10 @@ int replay_command(const std::vector<std::string>& raw) {
         .field("reorganizations", s.reorganizations)
         .field("dag_nodes", s.dag_nodes)
         .field("read_s", read_s)
-        .field("triangulate_s", replay_s)
+        .field("triangulate_s", base_s + edits_s)
+        .field("base_s", base_s)
+        .field("names_s", names_s)
+        .field("edits_s", edits_s)
         .field("write_s", write_s);
     json.end_object();
   }

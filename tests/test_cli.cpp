@@ -215,6 +215,11 @@ TEST_F(Cli, ReplayErrorsNameTheLineAndWriteNothing) {
   };
   const std::vector<Case> cases = {
       {"add A 0 0 1\nremove Q\n", ":2: unknown id 'Q' in 'remove Q'"},
+      // Ids are named in a pass before the edits: an id added only later is
+      // still unknown here, and an earlier bad line is the one reported.
+      {"add A 0 0 1\nremove B\nadd B 1 1 1\n", ":2: unknown id 'B' in 'remove B'"},
+      {"add A 0 0 1\nadd A 1 1 1\nremove Q\n", ":2: duplicate id 'A' in 'add A 1 1 1'"},
+      {"add A 0 0 1\nadd B 0 0 2\nremove B\n", ":2: the point is already in the TIN as id 'A' in 'add B 0 0 2'"},
       {"add A 0 0 1\nadd A 1 1 1\n", ":2: duplicate id 'A' in 'add A 1 1 1'"},
       {"add A 0 0 1\nremove A\nremove A\n", ":3: id 'A' is not in the TIN (removed or undone) in 'remove A'"},
       {"add A 0 0 1\nadd B 0 0 2\n", ":2: the point is already in the TIN as id 'A' in 'add B 0 0 2'"},

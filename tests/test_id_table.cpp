@@ -45,6 +45,7 @@ TYPED_TEST(IdTableOf, AgreesWithAMap) {
         const Value* found = table.find(id);
         const auto it = reference.find(id);
         ASSERT_EQ(found != nullptr, it != reference.end()) << "step " << step;
+        ASSERT_EQ(table.entry_of(id), found ? it->second.second : cli::IdTable<Value>::kNone) << "step " << step;
         if (found) {
           ASSERT_EQ(*found, it->second.first) << "step " << step;
         }
@@ -53,6 +54,7 @@ TYPED_TEST(IdTableOf, AgreesWithAMap) {
     ASSERT_EQ(table.size(), reference.size());
     for (const auto& [id, value_entry] : reference) {
       EXPECT_EQ(table.key(value_entry.second), id);
+      EXPECT_EQ(table.entry_of(id), value_entry.second);
       ASSERT_NE(table.find(id), nullptr);
       EXPECT_EQ(*table.find(id), value_entry.first);
     }
