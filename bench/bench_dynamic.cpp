@@ -2,14 +2,15 @@
 // sequence and restore(), against CGAL's Delaunay_triangulation_2 (plain and
 // with Triangulation_hierarchy_2) on the same sequences in the same run.
 //
-//   tin-bench-dynamic [--quick] [--deletion | --steady | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]
+//   tin-bench-dynamic [--quick] [--deletion | --steady | --steady-walk | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]
 //
 // 1. deletion: remove 10% of n points (random vertices) from a built TIN, on
 //    uniform points and on an integer grid (cocircular everywhere), at 10^5
 //    and 10^6 (--quick: 10^5 only); --deletion runs this part alone.
 // 2. steady state: n live points, then m operations alternating a removal of
 //    a random live point and the insertion of a new uniform point, with
-//    restore() (4.); --steady runs this part alone.
+//    restore() (4.); --steady runs this part alone, --steady-walk only its
+//    rows of CGAL's hierarchy and of the walk (bench_replay.py's peers).
 // 3. pathological (Section 3): insert and delete the same point N times next
 //    to a probe; the probe's DAG depth with and without reorganization, and
 //    with the DAG reverted (the default), against CGAL's hierarchy;
@@ -161,7 +162,9 @@ void deletion(const std::vector<tin::Point2>& points, const std::string& set) {
 }
 
 // 2. The steady state: remove a random live point, insert a new one, m times.
-void steady_state(std::size_t n, std::size_t m) {
+// walk_only: CGAL's hierarchy and the walk's rows alone (what bench_replay.py
+// compares `tin replay` with), without CGAL's plain triangulation and the DAG.
+void steady_state(std::size_t n, std::size_t m, bool walk_only) {
   const auto base = uniform_points(n, 3);
   const auto arrivals = uniform_points(m / 2, 4);
   std::mt19937_64 choose(5);
@@ -184,13 +187,14 @@ void steady_state(std::size_t n, std::size_t m) {
     report(name, label, ns);
     return ns;
   };
-  cgal(std::type_identity<CgalDelaunay>{}, "CGAL Delaunay_triangulation_2");
+  if (!walk_only) cgal(std::type_identity<CgalDelaunay>{}, "CGAL Delaunay_triangulation_2");
   const double hierarchy_ns = cgal(std::type_identity<CgalHierarchy>{}, "CGAL Triangulation_hierarchy_2");
   for (const auto& [label, locate, journal] :
        {std::tuple{"ours (DAG + reorganization)", tin::LocateMethod::history_dag, false},
         std::tuple{"ours (DAG + reorg. + undo journal)", tin::LocateMethod::history_dag, true},
         std::tuple{"ours (walk: grid starts, ears)", tin::LocateMethod::walk, false},
         std::tuple{"ours (walk + undo journal)", tin::LocateMethod::walk, true}}) {
+    if (walk_only && locate != tin::LocateMethod::walk) continue;
     std::unique_ptr<tin::Triangulation> kept;  // The last run's, for the notes and the restore.
     std::size_t max_nodes = 0;
     const double ns = best_of([&] {
@@ -331,7 +335,7 @@ void pathological(std::size_t n, std::size_t repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, deletion_only = false, pathological_only = false, steady_only = false;
+  bool quick = false, deletion_only = false, pathological_only = false, steady_only = false, steady_walk = false;
   std::string json = "bench-dynamic.json";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -339,12 +343,13 @@ int main(int argc, char** argv) {
     else if (arg == "--deletion") deletion_only = true;
     else if (arg == "--pathological") pathological_only = true;
     else if (arg == "--steady") steady_only = true;
+    else if (arg == "--steady-walk") steady_only = steady_walk = true;
     else if (arg == "--json" && i + 1 < argc) json = argv[++i];
     else if (arg == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--write-steady-script" && i + 1 < argc) {
       return write_steady_script(quick ? 10000 : 100000, quick ? 100000 : 1000000, argv[++i]) ? 0 : 1;
     } else {
-      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion | --steady | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
+      std::fprintf(stderr, "usage: tin-bench-dynamic [--quick] [--deletion | --steady | --steady-walk | --pathological] [--reps R] [--json PATH] [--write-steady-script DIR]\n");
       return 2;
     }
   }
@@ -354,7 +359,7 @@ int main(int argc, char** argv) {
     deletion(grid_points(n == 100000 ? 316 : 1000), "grid");
   }
   if (!deletion_only) {
-    if (!pathological_only) steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000);
+    if (!pathological_only) steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000, steady_walk);
     if (!steady_only) pathological(quick ? 1000 : 10000, quick ? 5000 : 20000);
   }
   std::ofstream out(json);

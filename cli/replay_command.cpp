@@ -207,8 +207,14 @@ int replay_command(const std::vector<std::string>& raw) {
   constexpr std::size_t kNameAhead = 6;
   for (std::size_t at = 0; at < commands.size(); ++at) {
     const EditCommand& command = commands[at];
-    if (at + kNameAhead < commands.size() && name_of_command[at + kNameAhead] != IdRegistry::kNone)
-      ids.prefetch_name(name_of_command[at + kNameAhead]);
+    if (at + kNameAhead < commands.size()) {
+      // A command is 136 bytes (its text and id kept for messages): the
+      // hardware's own prefetch of the stream falls behind one an edit.
+      const char* ahead = reinterpret_cast<const char*>(&commands[at + kNameAhead]);
+      __builtin_prefetch(ahead);
+      __builtin_prefetch(ahead + sizeof(EditCommand) - 1);
+      if (name_of_command[at + kNameAhead] != IdRegistry::kNone) ids.prefetch_name(name_of_command[at + kNameAhead]);
+    }
     auto fail = [&](const std::string& reason) {
       throw io::ParseError(script.string(), command.line, reason + " in '" + command.text + "'");
     };

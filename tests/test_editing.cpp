@@ -306,6 +306,12 @@ TEST(EditScript, ParsesAndReportsLinesExactly) {
   EXPECT_EQ(message("move 1 1 nan 4"), "1: y 'nan' is not finite in 'move 1 1 nan 4'");
   EXPECT_EQ(message("undo 0"), "1: the step count '0' is not a positive whole number in 'undo 0'");
   EXPECT_EQ(message("drop 3"), "1: unknown command 'drop' (add, remove, move, undo, redo) in 'drop 3'");
+  // Words past the most a command has (five) still make a line malformed.
+  EXPECT_EQ(message("add 1 2 3 4 5"), "1: expected 'add ID X Y Z' in 'add 1 2 3 4 5'");
+  EXPECT_EQ(message("move 1 2 3 4 5 6 7"), "1: expected 'move ID X Y Z' in 'move 1 2 3 4 5 6 7'");
+  EXPECT_EQ(message("remove 1 2"), "1: expected 'remove ID' in 'remove 1 2'");
+  EXPECT_EQ(message("undo 1 2 3 4 5 6"), "1: expected 'undo [K]' in 'undo 1 2 3 4 5 6'");
+  EXPECT_EQ(parse_edit_script("add\t9 \t1\t2 3  ")[0].z, 3.0);
 }
 
 TEST(EditScript, AppliesAndStopsAtTheFirstBadLine) {

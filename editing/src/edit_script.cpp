@@ -1,19 +1,39 @@
 #include "tin_editing/edit_script.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 
 namespace tin::editing {
 namespace {
 
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
+// A line's words, as many as a command can have (add ID X Y Z), and whether
+// more follow: a line with more is malformed whatever its verb, so the rest
+// need not be kept. On the stack, because a script has a million lines.
+struct Words {
+  static constexpr std::size_t kMost = 5;
+  std::array<std::string_view, kMost> word;
+  std::size_t kept = 0;
+  bool more = false;
+  // The count, or kMost + 1 for any line with more words.
+  std::size_t size() const { return kept + (more ? 1 : 0); }
+  std::string_view operator[](std::size_t i) const { return word[i]; }
+};
+
+Words split_words(std::string_view line) {
+  Words words;
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
     const std::size_t start = i;
     while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) words.push_back(line.substr(start, i - start));
+    if (i == start) continue;
+    if (words.kept == Words::kMost) {
+      words.more = true;
+      break;
+    }
+    words.word[words.kept++] = line.substr(start, i - start);
   }
   return words;
 }
@@ -31,6 +51,9 @@ EditScriptError::EditScriptError(std::size_t line_number, std::string why)
 
 std::vector<EditCommand> parse_edit_script(std::string_view script, std::size_t first_line) {
   std::vector<EditCommand> commands;
+  // At most one command a line: one allocation, and no moves of the commands
+  // (with their strings) as the vector grows.
+  commands.reserve(static_cast<std::size_t>(std::count(script.begin(), script.end(), '\n')) + 1);
   std::size_t line = first_line - 1;
   for (std::size_t start = 0; start <= script.size();) {
     const std::size_t end = std::min(script.find('\n', start), script.size());
@@ -40,7 +63,7 @@ std::vector<EditCommand> parse_edit_script(std::string_view script, std::size_t 
     const std::string_view text = trimmed(raw.substr(0, raw.find('#')));
     if (text.empty()) continue;
     auto fail = [&](const std::string& reason) { throw EditScriptError(line, reason + " in '" + std::string(text) + "'"); };
-    const std::vector<std::string_view> words = split_words(text);
+    const Words words = split_words(text);
     EditCommand command;
     command.line = line;
     command.text = std::string(text);
