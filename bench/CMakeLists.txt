@@ -28,10 +28,11 @@ add_custom_target(bench-smoke
   USES_TERMINAL
   VERBATIM)
 
-# tin-bench-dynamic: deletion, the steady state, the pathological sequence and
-# restore() against CGAL's remove/insert (plain and with the hierarchy).
+# tin-bench-dynamic: deletion, the steady state (the core, and the editing
+# layer over it), the pathological sequence and restore() against CGAL's
+# remove/insert (plain and with the hierarchy).
 add_executable(tin-bench-dynamic bench_dynamic.cpp)
-target_link_libraries(tin-bench-dynamic PRIVATE tin_core CGAL::CGAL)
+target_link_libraries(tin-bench-dynamic PRIVATE tin_core tin_editing CGAL::CGAL)
 
 # tin-bench-plugin: the VTK filter against vtkDelaunay2D, and edit latency.
 if(TIN_BUILD_PLUGIN)

@@ -37,6 +37,7 @@
 
 #include "grid_points.hpp"
 #include "tin/triangulation.hpp"
+#include "tin_editing/editable_tin.hpp"
 
 namespace {
 
@@ -238,6 +239,53 @@ void steady_state(std::size_t n, std::size_t m, bool walk_only) {
       report("restore", std::string("restore(version - 1000), ") + label, restore_s * 1e9 / 1000, restore_note);
     }
   }
+
+  // The editing layer (EditableTin, under the VTK filter and the survey
+  // sessions) making the same edits by key, against the core driven as the
+  // editor drives it: both start from one batch of the base (the editor's
+  // load()) and record each update's changes (the editor's mirror follows
+  // them), with the journal. Keys as tin replay's script names the points:
+  // the base's line numbers, then a0, a1, ...
+  std::vector<tin::editing::PointKey> base_keys(n), new_keys(m / 2);
+  for (std::size_t i = 0; i < n; ++i) base_keys[i] = std::to_string(i + 1);
+  for (std::size_t k = 0; k < m / 2; ++k) new_keys[k] = "a" + std::to_string(k);
+  const double core_ns = best_of([&] {
+    tin::Options options = ours(tin::LocateMethod::walk, false);
+    tin::Triangulation t(options);
+    std::vector<tin::VertexId> live = t.insert_batch(base).vertex_of_input;
+    t.set_record_changes(true);
+    t.reset_history(100000);
+    const auto start = Clock::now();
+    for (std::size_t k = 0; k < m / 2; ++k) {
+      const std::size_t i = picks[k] % live.size();
+      t.remove(live[i]);
+      live[i] = t.insert(arrivals[k]).vertex;
+    }
+    return seconds_since(start) * 1e9 / double(m);
+  });
+  char core_note[96];
+  std::snprintf(core_note, sizeof core_note, "hierarchy/ours = %.2f; the base one batch", hierarchy_ns / core_ns);
+  report(name, "ours (walk + journal + change lists)", core_ns, core_note);
+  const double editor_ns = best_of([&] {
+    tin::editing::EditableTin editor({.locate = tin::LocateMethod::walk});
+    std::vector<tin::editing::KeyedPoint> keyed(n);
+    for (std::size_t i = 0; i < n; ++i) keyed[i] = {base_keys[i], base[i], 0.0, i};
+    editor.load(keyed);
+    editor.vertex_of(base_keys[0]);  // Its key index is built at the first look-up.
+    std::vector<tin::editing::PointKey> live = base_keys;
+    const auto start = Clock::now();
+    for (std::size_t k = 0; k < m / 2; ++k) {
+      const std::size_t i = picks[k] % live.size();
+      editor.remove(live[i]);
+      editor.add({new_keys[k], arrivals[k], 0.0, n + k});
+      live[i] = new_keys[k];
+    }
+    return seconds_since(start) * 1e9 / double(m);
+  });
+  char editor_note[96];
+  std::snprintf(editor_note, sizeof editor_note, "hierarchy/ours = %.2f; %.2fx the core's edit above", hierarchy_ns / editor_ns,
+                editor_ns / core_ns);
+  report(name, "ours through the editor (EditableTin, keys)", editor_ns, editor_note);
 }
 
 // The steady state of steady_state(n, m) as input for `tin replay`: DIR/base.xyz

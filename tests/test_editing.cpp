@@ -239,6 +239,71 @@ TEST(EditableTin, HistoryIsBoundedByTheCoresVersions) {
   EXPECT_FALSE(tin.restore(tin.oldest_version() - 1));
 }
 
+// A short history (the core keeps 9 versions) with batches of several key
+// changes: dropping the oldest versions, and the redo line an edit cuts off,
+// must leave every kept version's keys as they were.
+TEST(EditableTin, KeysOfEveryKeptVersionWithAShortHistoryAndBatches) {
+  EditableTin tin({.locate = LocateMethod::walk, .max_versions = 9});
+  std::mt19937_64 random(17);
+  std::map<std::uint64_t, std::map<std::string, Point2>> live_at_version;
+  std::map<std::string, Point2> live;
+  live_at_version[tin.version()] = live;
+  int next_key = 0;
+  auto pick = [&] {
+    return std::next(live.begin(), std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(random));
+  };
+  for (int step = 0; step < 600; ++step) {
+    const int action = std::uniform_int_distribution<int>(0, 9)(random);
+    if (action < 7 || live.size() < 4) {
+      const int edits = action < 3 ? 1 : std::uniform_int_distribution<int>(1, 3)(random);
+      const std::uint64_t before = tin.version();
+      if (edits > 1) tin.begin_batch();
+      bool changed = false;
+      for (int e = 0; e < edits; ++e) {
+        const int kind = live.size() < 4 ? 0 : std::uniform_int_distribution<int>(0, 2)(random);
+        if (kind == 0) {
+          const std::string key = "p" + std::to_string(next_key++);
+          const Point2 p = lattice_point(random);
+          if (tin.add({key, p, 1.0, 0})) live[key] = p, changed = true;
+        } else if (kind == 1) {
+          const auto it = pick();
+          ASSERT_TRUE(tin.remove(it->first));
+          live.erase(it);
+          changed = true;
+        } else {
+          const auto it = pick();
+          const Point2 p = lattice_point(random);
+          if (tin.move({it->first, p, 2.0, 0})) it->second = p, changed = true;
+        }
+      }
+      if (edits > 1) tin.end_batch();
+      ASSERT_EQ(tin.version(), changed ? before + 1 : before);
+      if (changed)  // The redo line is gone.
+        live_at_version.erase(live_at_version.upper_bound(before), live_at_version.end());
+    } else {
+      const std::uint64_t target =
+          std::uniform_int_distribution<std::uint64_t>(tin.oldest_version(), tin.newest_version())(random);
+      ASSERT_TRUE(tin.restore(target)) << target;
+      live = live_at_version.at(target);
+    }
+    live_at_version[tin.version()] = live;
+    live_at_version.erase(live_at_version.begin(), live_at_version.lower_bound(tin.oldest_version()));
+    ASSERT_EQ(tin.size(), live.size()) << "step " << step;
+    for (const auto& [key, p] : live) {
+      ASSERT_FALSE(tin.vertex_of(key).is_none()) << key << " at step " << step;
+      ASSERT_EQ(tin.triangulation().point(tin.vertex_of(key)), p);
+    }
+    for (int k = 0; k < next_key; ++k) {
+      const std::string key = "p" + std::to_string(k);
+      if (!live.count(key)) {
+        ASSERT_TRUE(tin.vertex_of(key).is_none()) << key << " at step " << step;
+      }
+    }
+  }
+  EXPECT_GT(tin.oldest_version(), 100u);  // The history was cut many times.
+  EXPECT_TRUE(tin.triangulation().validate().ok);
+}
+
 TEST(PointSetSync, ReplacedPointSetsGiveWhatAFreshBuildGives) {
   EditableTin tin({.locate = LocateMethod::history_dag});
   MeshMirror mirror;

@@ -13,7 +13,7 @@ Options recording_changes(Options options) {
 
 EditableTin::EditableTin(Options options)
     : options_(recording_changes(options)), tin_(options_) {
-  versions_.push_back({tin_.version(), {}});
+  versions_.push_back({tin_.version(), 0});
 }
 
 std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
@@ -66,7 +66,9 @@ void EditableTin::adopt(Triangulation tin, const KeyDirectory& directory) {
 // The TIN as it is now is version 0, the only one: observers start from it whole.
 void EditableTin::start_history() {
   versions_.clear();
-  versions_.push_back({tin_.version(), {}});
+  changes_.clear();
+  changes_dropped_ = 0;
+  versions_.push_back({tin_.version(), 0});
   first_version_ = 0;
   current_ = 0;
   batch_depth_ = 0;
@@ -109,7 +111,7 @@ void EditableTin::set_key(const PointKey& key, VertexId v) {
 
 void EditableTin::open_version() {
   if (batch_depth_ > 0) return;
-  pending_ = Version{};
+  pending_.clear();
 }
 
 void EditableTin::close_version() {
@@ -120,14 +122,17 @@ void EditableTin::close_version() {
   // An edit after an undo drops the versions after the current one (the
   // core has dropped its own at the edit's first change).
   versions_.resize(current_ - first_version_ + 1);
-  pending_.core_version = tin_.version();
-  versions_.push_back(std::move(pending_));
+  changes_.resize(versions_.back().changes_end - changes_dropped_);
+  changes_.insert(changes_.end(), pending_.begin(), pending_.end());
+  versions_.push_back({tin_.version(), changes_dropped_ + changes_.size()});
   ++current_;
   // The core keeps Options::max_versions versions; keep what it can reach.
+  // The first kept version's own changes are never replayed.
   while (versions_.size() > 1 && versions_.front().core_version < tin_.oldest_version()) {
     versions_.pop_front();
     ++first_version_;
   }
+  for (; changes_dropped_ < versions_.front().changes_end; ++changes_dropped_) changes_.pop_front();
 }
 
 void EditableTin::begin_batch() {
@@ -168,7 +173,7 @@ EditResult EditableTin::add(const KeyedPoint& point) {
   open_version();
   const VertexId v = insert_point(point, result);
   if (v.is_none()) return result;
-  pending_.changes.push_back({point.key, VertexId::none(), v});
+  pending_.push_back({point.key, VertexId::none(), v});
   set_key(point.key, v);
   result.vertex = v;
   close_version();
@@ -185,7 +190,7 @@ EditResult EditableTin::remove(const PointKey& key) {
   open_version();
   tin_.remove(v);
   notify();
-  pending_.changes.push_back({key, v, VertexId::none()});
+  pending_.push_back({key, v, VertexId::none()});
   set_key(key, VertexId::none());
   close_version();
   return result;
@@ -214,7 +219,7 @@ EditResult EditableTin::move(const KeyedPoint& point) {
     tin_.remove(old);
     notify();
   }
-  pending_.changes.push_back({point.key, old, moved});
+  pending_.push_back({point.key, old, moved});
   set_key(point.key, moved);
   result.vertex = moved;
   close_version();
@@ -228,14 +233,24 @@ bool EditableTin::restore(std::uint64_t version) {
   assert(ok);
   (void)ok;
   notify();
+  // Version k's changes, k past the first kept: from the end of k - 1's to the end of its own.
+  auto changes_of = [&](std::uint64_t k) {
+    const std::size_t at = k - first_version_;
+    return std::pair(changes_.begin() + (versions_[at - 1].changes_end - changes_dropped_),
+                     changes_.begin() + (versions_[at].changes_end - changes_dropped_));
+  };
   while (current_ > version) {
-    const auto& changes = versions_[current_ - first_version_].changes;
-    for (auto it = changes.rbegin(); it != changes.rend(); ++it) set_key(it->key, it->before);
+    const auto [begin, end] = changes_of(current_);
+    for (auto it = end; it != begin;) {
+      --it;
+      set_key(it->key, it->before);
+    }
     --current_;
   }
   while (current_ < version) {
     ++current_;
-    for (const KeyChange& change : versions_[current_ - first_version_].changes) set_key(change.key, change.after);
+    const auto [begin, end] = changes_of(current_);
+    for (auto it = begin; it != end; ++it) set_key(it->key, it->after);
   }
   return true;
 }

@@ -136,11 +136,13 @@ class EditableTin {
     VertexId before;  // none: the key named no live point.
     VertexId after;
   };
-  // One editor version: the core version it ends at, and the key changes
-  // that lead to it from the previous one.
+  // One editor version: the core version it ends at, and where the key
+  // changes that lead to it from the previous one end in changes_ (counted
+  // from the first change ever kept; they begin where the previous
+  // version's end).
   struct Version {
     std::uint64_t core_version = 0;
-    std::vector<KeyChange> changes;
+    std::uint64_t changes_end = 0;
   };
 
   VertexId insert_point(const KeyedPoint& point, EditResult& result);
@@ -171,7 +173,13 @@ class EditableTin {
   // versions_[0] are never replayed (it is where the kept history starts).
   // Versions the core's journal no longer reaches are dropped from the front.
   std::deque<Version> versions_;
-  Version pending_;  // The edit (or batch) under way.
+  // The key changes of versions_ after the first, one after the other, so
+  // that an edit allocates nothing for its own (a vector a version did,
+  // and freed one when the oldest was dropped); changes_dropped_ of them
+  // have gone with versions dropped from the front.
+  std::deque<KeyChange> changes_;
+  std::uint64_t changes_dropped_ = 0;
+  std::vector<KeyChange> pending_;  // The key changes of the edit (or batch) under way.
   std::uint64_t first_version_ = 0;
   std::uint64_t current_ = 0;
   int batch_depth_ = 0;

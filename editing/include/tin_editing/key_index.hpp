@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -16,73 +17,82 @@ namespace tin::editing {
 
 // Open addressing with linear probing, at most three quarters full, erased
 // by shifting the following entries back (no tombstones, so a long editing
-// session's churn never slows the probes). A 40-byte slot holds the key
-// itself (a point key keeps up to 30 bytes inline), its vertex and 31 bits
-// of its hash: a lookup reads one slot, and compares keys only when those
-// bits agree. A node-based map read a bucket and then a node, and allocated
-// and freed a node for each key added and removed.
+// session's churn never slows the probes). Two arrays side by side: per
+// slot 31 bits of its key's hash (a tag, 4 bytes), and the entry, the key
+// itself (a point key keeps up to 30 bytes inline) and its vertex (40
+// bytes). A probe runs over the tags and reads an entry only where the tag
+// agrees: looking up a new key (every add does) reads the tags alone, a
+// tenth of the table's bytes, so they mostly stay in cache where the
+// entries of a million keys cannot; a key that is there costs one entry.
+// (One array of 40-byte slots cost the add a cache miss; a node-based map
+// read a bucket and a node, and allocated and freed a node for each key.)
 class KeyIndex {
  public:
   std::size_t size() const { return size_; }
   void clear() {
-    slots_.clear();
+    tags_.clear();
+    entries_.clear();
     size_ = 0;
   }
   // Room for `keys` keys without growing.
   void reserve(std::size_t keys) {
     std::size_t slots = 16;
     while (3 * slots < 4 * keys) slots *= 2;
-    if (slots > slots_.size()) rehash(slots);
+    if (slots > tags_.size()) rehash(slots);
   }
 
   // The vertex of `key`, or null when the index has not got the key. Valid
   // until the next set() or erase().
   const VertexId* find(const PointKey& key) const {
-    if (slots_.empty()) return nullptr;
-    const std::uint32_t tag = tag_of(key);
-    const Slot& slot = slots_[probe(key, tag)];
-    return slot.tag == 0 ? nullptr : &slot.vertex;
+    if (tags_.empty()) return nullptr;
+    const std::size_t at = probe(key, tag_of(key));
+    return tags_[at] == 0 ? nullptr : &entries_[at].vertex;
   }
 
   // Makes `key` name `vertex`, adding the key when it is new.
   void set(const PointKey& key, VertexId vertex) {
-    if (4 * (size_ + 1) > 3 * slots_.size()) rehash(slots_.empty() ? 16 : 2 * slots_.size());
+    if (4 * (size_ + 1) > 3 * tags_.size()) rehash(tags_.empty() ? 16 : 2 * tags_.size());
     const std::uint32_t tag = tag_of(key);
-    Slot& slot = slots_[probe(key, tag)];
-    if (slot.tag == 0) {
-      slot.key = key;
-      slot.tag = tag;
+    const std::size_t at = probe(key, tag);
+    if (tags_[at] == 0) {
+      // An empty slot's key is the empty key, which owns nothing, so the
+      // new key is made over it unread: an assignment would first read the
+      // entry (to free what it held), and that read, not in cache for a new
+      // key's random slot, is what the add would wait for; stores need not.
+      std::construct_at(&entries_[at].key, key);
+      tags_[at] = tag;
       ++size_;
     }
-    slot.vertex = vertex;
+    entries_[at].vertex = vertex;
   }
 
   // Drops `key` (nothing when the index has not got it).
   void erase(const PointKey& key) {
-    if (slots_.empty()) return;
+    if (tags_.empty()) return;
     std::size_t hole = probe(key, tag_of(key));
-    if (slots_[hole].tag == 0) return;
+    if (tags_[hole] == 0) return;
     --size_;
-    const std::size_t mask = slots_.size() - 1;
+    const std::size_t mask = tags_.size() - 1;
     // Every entry after the hole, up to the next empty slot, whose home is
     // not strictly between the hole and it moves into the hole, which moves on.
-    for (std::size_t at = (hole + 1) & mask; slots_[at].tag != 0; at = (at + 1) & mask) {
-      const std::size_t home = slots_[at].tag & mask;
+    for (std::size_t at = (hole + 1) & mask; tags_[at] != 0; at = (at + 1) & mask) {
+      const std::size_t home = tags_[at] & mask;
       if (((at - home) & mask) < ((at - hole) & mask)) continue;  // Home in (hole, at]: it stays.
-      slots_[hole] = std::move(slots_[at]);
+      tags_[hole] = tags_[at];
+      entries_[hole] = std::move(entries_[at]);
       hole = at;
     }
-    slots_[hole].key = PointKey();
-    slots_[hole].tag = 0;
+    tags_[hole] = 0;
+    entries_[hole].key = PointKey();  // Empty slots hold the empty key (set() relies on it).
   }
 
  private:
-  struct Slot {
+  struct Entry {
     PointKey key;
     VertexId vertex = VertexId::none();
-    std::uint32_t tag = 0;  // 0: an empty slot; else 2^31 + the hash's low 31 bits.
   };
 
+  // 0 marks an empty slot; a key's tag is 2^31 + its hash's low 31 bits.
   static std::uint32_t tag_of(const PointKey& key) {
     return static_cast<std::uint32_t>(std::hash<std::string_view>{}(key.view()) & 0x7FFFFFFFu) | 0x80000000u;
   }
@@ -90,26 +100,29 @@ class KeyIndex {
   // The slot holding `key`, or the empty one where it would go. The home
   // slot is the tag's low bits (a table holds fewer than 2^31 slots).
   std::size_t probe(const PointKey& key, std::uint32_t tag) const {
-    const std::size_t mask = slots_.size() - 1;
+    const std::size_t mask = tags_.size() - 1;
     for (std::size_t at = tag & mask;; at = (at + 1) & mask) {
-      const Slot& slot = slots_[at];
-      if (slot.tag == 0 || (slot.tag == tag && slot.key == key)) return at;
+      if (tags_[at] == 0 || (tags_[at] == tag && entries_[at].key == key)) return at;
     }
   }
 
   void rehash(std::size_t slot_count) {
-    std::vector<Slot> old(slot_count);
-    old.swap(slots_);
-    const std::size_t mask = slots_.size() - 1;
-    for (Slot& slot : old) {
-      if (slot.tag == 0) continue;
-      std::size_t at = slot.tag & mask;
-      while (slots_[at].tag != 0) at = (at + 1) & mask;
-      slots_[at] = std::move(slot);
+    std::vector<std::uint32_t> old_tags(slot_count, 0);
+    std::vector<Entry> old_entries(slot_count);
+    old_tags.swap(tags_);
+    old_entries.swap(entries_);
+    const std::size_t mask = tags_.size() - 1;
+    for (std::size_t from = 0; from < old_tags.size(); ++from) {
+      if (old_tags[from] == 0) continue;
+      std::size_t at = old_tags[from] & mask;
+      while (tags_[at] != 0) at = (at + 1) & mask;
+      tags_[at] = old_tags[from];
+      entries_[at] = std::move(old_entries[from]);
     }
   }
 
-  std::vector<Slot> slots_;  // A power of two of them, or none.
+  std::vector<std::uint32_t> tags_;  // A power of two of them, or none.
+  std::vector<Entry> entries_;       // As many, side by side with the tags.
   std::size_t size_ = 0;
 };
 
