@@ -1,7 +1,8 @@
-// Removal in place (RemovalMethod::automatic, outside the history DAG: D_Gamma
-// by one in-circle test for four neighbours or by ears, UnSwap's outcome
-// written directly) against the paper's way (RemovalMethod::star_triangulation:
-// a scratch triangulation, then flip by flip) on the same inputs and the same
+// Removal in place (RemovalMethod::automatic: D_Gamma by one in-circle test
+// for four neighbours or by ears; outside the history DAG UnSwap's outcome
+// written directly, with it flip by flip) against the paper's way
+// (RemovalMethod::star_triangulation: a scratch triangulation, then flip by
+// flip) on the same inputs and the same
 // sequence of updates: the same triangle arrays slot for slot, the same
 // primitive changes, the same last_update(), the same undo, on grids,
 // cocircular rings, collinear sets, hull vertices and random points.
@@ -28,9 +29,13 @@ using testing::live_vertices;
 
 // Runs the same random updates on both triangulations and compares them after each.
 void expect_same_as_paper(const std::vector<Point2>& points, LocateMethod method, std::uint64_t seed,
-                          std::uint64_t* ear_removals) {
-  Triangulation ears(options_for(method, RemovalMethod::automatic));
-  Triangulation paper(options_for(method, RemovalMethod::star_triangulation));
+                          std::uint64_t* ear_removals, bool revert_dag = true) {
+  Options ears_options = options_for(method, RemovalMethod::automatic);
+  ears_options.revert_dag_on_removal = revert_dag;
+  Options paper_options = ears_options;
+  paper_options.removal = RemovalMethod::star_triangulation;
+  Triangulation ears(ears_options);
+  Triangulation paper(paper_options);
   ears.insert_batch(points);
   paper.insert_batch(points);
   ASSERT_EQ(ears.finite_triangles(), paper.finite_triangles());
@@ -63,6 +68,12 @@ void expect_same_as_paper(const std::vector<Point2>& points, LocateMethod method
     }
   }
   EXPECT_EQ(ears.statistics().deletion_swaps, paper.statistics().deletion_swaps);
+  // With the history DAG, UnSwap made the same nodes in the same places: the
+  // later insertions descended it level for level alike (point_moves).
+  EXPECT_EQ(ears.statistics().point_moves, paper.statistics().point_moves);
+  EXPECT_EQ(ears.statistics().dag_nodes, paper.statistics().dag_nodes);
+  EXPECT_EQ(ears.statistics().dag_depth, paper.statistics().dag_depth);
+  EXPECT_EQ(ears.statistics().dag_reverts, paper.statistics().dag_reverts);
   EXPECT_EQ(paper.statistics().ear_removals, 0u);
   *ear_removals += ears.statistics().ear_removals;
   // And the TIN is the one the history DAG's path builds from the live points
@@ -222,13 +233,19 @@ TEST(RemovalInPlace, SameTrianglesAndChangesAsThePapersWay) {
   const std::vector<std::vector<Point2>> sets = {
       testing::uniform_points(300, 3),     testing::integer_grid(15, 15), ring, testing::collinear_plus_one(20),
       testing::ulp_perturbed_grid(15, 2), testing::integer_grid(3, 3),   testing::uniform_points(6, 8)};
-  for (LocateMethod method : {LocateMethod::walk, LocateMethod::bucketing}) {
-    std::uint64_t ear_removals = 0;
-    for (std::size_t k = 0; k < sets.size(); ++k) {
-      SCOPED_TRACE("set " + std::to_string(k));
-      expect_same_as_paper(sets[k], method, 100 + k, &ear_removals);
+  for (LocateMethod method : {LocateMethod::walk, LocateMethod::bucketing, LocateMethod::history_dag}) {
+    // With the DAG, each way it takes a removal: kept as history (the paper's
+    // way) or, after the insertion just made, put back.
+    for (const bool revert_dag : {true, false}) {
+      if (method != LocateMethod::history_dag && !revert_dag) continue;
+      SCOPED_TRACE("method " + std::to_string(int(method)) + (revert_dag ? "" : ", the DAG kept"));
+      std::uint64_t ear_removals = 0;
+      for (std::size_t k = 0; k < sets.size(); ++k) {
+        SCOPED_TRACE("set " + std::to_string(k));
+        expect_same_as_paper(sets[k], method, 100 + k, &ear_removals, revert_dag);
+      }
+      EXPECT_GT(ear_removals, 100u);  // The ears did the work, not the fallback.
     }
-    EXPECT_GT(ear_removals, 100u);  // The ears did the work, not the fallback.
   }
 }
 

@@ -272,26 +272,27 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
     if (!is_frame(q)) scratch.finite.push_back(q);
   std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
 
-  // Outside the DAG any exact way to D_Gamma serves (it is unique under the
-  // perturbation, and so is UnSwap's order along it); the DAG keeps the
-  // paper's way, which the experiments measure, unless it is about to be
-  // reverted and so need not see the steps. Ears need the in-circle test
-  // with a frame vertex as the fourth point only against a finite circle
-  // (where it is always outside), so at most one frame vertex.
+  // Any exact way to D_Gamma serves: it is unique under the perturbation,
+  // and so is UnSwap's order along it, so the swaps, and with them the DAG's
+  // new nodes, are the same. Ears need the in-circle test with a frame
+  // vertex as the fourth point only against a finite circle (where it is
+  // always outside), so at most one frame vertex.
   const std::size_t frames = gamma.size() - scratch.finite.size();
-  const bool in_place = (!dag_ || !dag_follows) && options_.removal == RemovalMethod::automatic;
-  if (in_place && gamma.size() == 4 && frames == 0) {
+  const bool by_ears = options_.removal == RemovalMethod::automatic;
+  if (by_ears && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();
     ++stats_.ear_removals;
-  } else if (in_place && gamma.size() <= static_cast<std::size_t>(kMaxEarDegree) && frames <= 1 && star_delaunay_by_ears(p)) {
+  } else if (by_ears && gamma.size() <= static_cast<std::size_t>(kMaxEarDegree) && frames <= 1 && star_delaunay_by_ears(p)) {
     ++stats_.ear_removals;
   } else {
     star_delaunay_by_insertion();
   }
   plan_unswap(p);
   // The swaps replayed one by one only where something watches each of them
-  // (the DAG, the buckets of a batch) or on request; otherwise their outcome
-  // is written at once, with the same journal, changes and slots.
+  // (a DAG that keeps this removal, the buckets of a batch) or on request;
+  // otherwise their outcome is written at once, with the same journal,
+  // changes and slots.
+  const bool in_place = (!dag_ || !dag_follows) && options_.removal == RemovalMethod::automatic;
   if (in_place && (!buckets_ || buckets_->empty()))
     rewrite_star(p);
   else
