@@ -53,7 +53,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // ids) depend on nothing else, so the processor overlaps their misses, and
 // the edits then read a name's newest vertex in a dense array of 8 bytes a
 // name, which they prefetch. Looked up during the edits, each lookup's miss
-// came on top of the edit's own (about a fifth of a replay's edit time).
+// came on top of the edit's own: 10^6 edits of the steady script took
+// 1.68-2.18 s so, and 1.26-1.54 s after a pass of 0.09-0.13 s.
 // The newest vertex is kept beside the name so that the usual lookup (that
 // vertex is the live one) reads no chain of handles.
 class IdRegistry {
