@@ -1,6 +1,7 @@
 #include "tin_editing/editable_tin.hpp"
 
 #include <cassert>
+#include <iterator>
 
 namespace tin::editing {
 
@@ -123,7 +124,7 @@ void EditableTin::close_version() {
   // core has dropped its own at the edit's first change).
   versions_.resize(current_ - first_version_ + 1);
   changes_.resize(versions_.back().changes_end - changes_dropped_);
-  changes_.insert(changes_.end(), pending_.begin(), pending_.end());
+  changes_.insert(changes_.end(), std::make_move_iterator(pending_.begin()), std::make_move_iterator(pending_.end()));
   versions_.push_back({tin_.version(), changes_dropped_ + changes_.size()});
   ++current_;
   // The core keeps Options::max_versions versions; keep what it can reach.
