@@ -132,18 +132,31 @@ void deletion(const std::vector<tin::Point2>& points, const std::string& set) {
     for (std::size_t v : victims) dt.remove(handles[v]);
     best.add(start, cpu_start, victims.size());
   };
+  // The last contender is handed the victims at once (remove_each), as an
+  // editor's deletion of a selection is; the others, one at a time.
   const std::vector<std::tuple<const char*, tin::LocateMethod, tin::RemovalMethod>> contenders = {
       {"ours (walk, no DAG: in place)", tin::LocateMethod::walk, tin::RemovalMethod::automatic},
       {"ours (walk, paper's scratch D_Gamma)", tin::LocateMethod::walk, tin::RemovalMethod::star_triangulation},
-      {"ours (history DAG kept up)", tin::LocateMethod::history_dag, tin::RemovalMethod::automatic}};
+      {"ours (history DAG kept up)", tin::LocateMethod::history_dag, tin::RemovalMethod::automatic},
+      {"ours (in place, the victims at once: remove_each)", tin::LocateMethod::walk, tin::RemovalMethod::automatic}};
+  const std::size_t at_once = contenders.size() - 1;
   auto run_ours = [&](std::size_t which, Best& best) {
     tin::Options options = ours(std::get<1>(contenders[which]), false, false);
     options.removal = std::get<2>(contenders[which]);
     tin::Triangulation t(options);
     const tin::BatchResult batch = t.insert_batch(points, {}, tin::InsertionOrder::spatial);
+    std::vector<tin::VertexId> handles;
     const auto start = Clock::now();
     const double cpu_start = thread_seconds();
-    for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
+    if (which == at_once) {
+      // The handles are gathered inside the timed part, as CGAL's loop and
+      // the others look theirs up there.
+      handles.reserve(victims.size());
+      for (std::size_t v : victims) handles.push_back(batch.vertex_of_input[v]);
+      t.remove_each(handles);
+    } else {
+      for (std::size_t v : victims) t.remove(batch.vertex_of_input[v]);
+    }
     best.add(start, cpu_start, victims.size());
   };
   Best cgal;

@@ -2,6 +2,7 @@
 // additions, removals, undos and redos, then writes the TIN like tin build.
 // The whole script is checked before anything is written: a bad line stops
 // the run with its line number and text, and no output appears.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -206,6 +207,9 @@ int replay_command(const std::vector<std::string>& raw) {
   const auto edits_start = Clock::now();
   std::uint64_t adds = 0, removes = 0, undos = 0, redos = 0;
   constexpr std::size_t kNameAhead = 6;
+  constexpr std::size_t kRemovalRun = 64;  // Removals handed to remove_each at most at once.
+  std::vector<VertexId> victims;
+  victims.reserve(kRemovalRun);
   for (std::size_t at = 0; at < commands.size(); ++at) {
     const EditCommand& command = commands[at];
     if (at + kNameAhead < commands.size()) {
@@ -232,12 +236,28 @@ int replay_command(const std::vector<std::string>& raw) {
         break;
       }
       case EditCommand::Kind::remove: {
-        const std::uint32_t name = name_of_command[at];
-        if (name == IdRegistry::kNone) fail("unknown id '" + command.id + "'");
-        const auto v = ids.live(tin, name);
-        if (!v) fail("id '" + command.id + "' is not in the TIN (removed or undone)");
-        tin.remove(*v);
-        ++removes;
+        // A run of removals goes to the core at once (remove_each), which
+        // fetches the next victims' stars while it removes one. The run's
+        // ids are all checked first, in order; a bad one fails its own line
+        // as before (nothing is written either way), and an id twice in the
+        // run is not live by its second turn.
+        victims.clear();
+        std::size_t end = at;
+        for (; end < commands.size() && end - at < kRemovalRun && commands[end].kind == EditCommand::Kind::remove;
+             ++end) {
+          const EditCommand& removal = commands[end];
+          const auto fail_removal = [&](const std::string& reason) {
+            throw io::ParseError(script.string(), removal.line, reason + " in '" + removal.text + "'");
+          };
+          const std::uint32_t name = name_of_command[end];
+          if (name == IdRegistry::kNone) fail_removal("unknown id '" + removal.id + "'");
+          const auto v = ids.live(tin, name);
+          if (!v || std::find(victims.begin(), victims.end(), *v) != victims.end())
+            fail_removal("id '" + removal.id + "' is not in the TIN (removed or undone)");
+          victims.push_back(*v);
+        }
+        removes += tin.remove_each(victims);
+        at = end - 1;
         break;
       }
       case EditCommand::Kind::move:

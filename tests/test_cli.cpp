@@ -2,12 +2,15 @@
 // nothing is written on failure, and that coordinates survive bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -239,6 +242,54 @@ TEST_F(Cli, ReplayErrorsNameTheLineAndWriteNothing) {
     EXPECT_EQ(r.err, "tin replay: " + script.string() + c.message + "\n");
     EXPECT_FALSE(fs::exists(output));
   }
+}
+
+// Runs of removals longer than replay hands to the core at once (64), cut by
+// an undo and an add: the TIN left is the one `tin build` makes of the points
+// left, triangle for triangle (compared by coordinates).
+TEST_F(Cli, ReplayRunsOfRemovalsGiveTheTinOfThePointsLeft) {
+  const std::string points = uniform_xyz(400, 17);
+  const fs::path base = file("base.xyz", points);
+  std::vector<std::string> lines;
+  for (std::istringstream in(points); lines.emplace_back(), std::getline(in, lines.back());) {
+  }
+  lines.pop_back();
+  std::mt19937_64 random(5);
+  std::vector<int> order(lines.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k) + 1;  // Base ids are line numbers.
+  std::shuffle(order.begin(), order.end(), random);
+  std::string script;
+  for (int k = 0; k < 150; ++k) script += "remove " + std::to_string(order[k]) + "\n";
+  script += "undo 30\n";  // Brings back order[120..149].
+  script += "add X 0.5 0.25 9\n";
+  for (int k = 150; k < 260; ++k) script += "remove " + std::to_string(order[k]) + "\n";
+  const fs::path edits = file("edits.txt", script);
+  const fs::path replayed = dir_ / "replayed.off";
+  const Outcome r = run("replay " + edits.string() + " --base " + base.string() + " -o " + replayed.string() +
+                        " --stats");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"removes\": 260, \"undos\": 1"), std::string::npos) << r.out;
+
+  std::vector<bool> gone(lines.size() + 1, false);
+  for (int k = 0; k < 260; ++k) gone[order[k]] = k < 120 || k >= 150;
+  std::string left = "0.5 0.25 9\n";
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (!gone[k + 1]) left += lines[k] + "\n";
+  const fs::path expected_points = file("left.xyz", left);
+  const fs::path built = dir_ / "built.off";
+  ASSERT_EQ(run("build " + expected_points.string() + " -o " + built.string()).exit_code, 0);
+  const auto triangles_by_coordinates = [](const tin::io::Mesh& mesh) {
+    std::set<std::array<std::array<double, 3>, 3>> set;
+    for (const auto& t : mesh.triangles) {
+      std::array<std::array<double, 3>, 3> corners = {mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
+      std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
+      set.insert(corners);
+    }
+    return set;
+  };
+  const tin::io::Mesh a = tin::io::read_mesh(replayed), b = tin::io::read_mesh(built);
+  EXPECT_EQ(a.vertices.size(), 400u - 230u + 1u);
+  EXPECT_EQ(triangles_by_coordinates(a), triangles_by_coordinates(b));
 }
 
 TEST_F(Cli, ReplayStartsFromBasePointsNamedByLine) {

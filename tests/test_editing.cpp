@@ -304,6 +304,59 @@ TEST(EditableTin, KeysOfEveryKeptVersionWithAShortHistoryAndBatches) {
   EXPECT_TRUE(tin.triangulation().validate().ok);
 }
 
+// remove_each(keys) against remove() on each key inside a batch, on twin
+// editors with mesh mirrors: the same count, version, keys, triangles and
+// mirrored cells, and undo and restore back through the versions alike.
+// The lists mix unknown keys and keys listed twice; one round runs inside
+// an outer batch with an add.
+TEST(EditableTin, RemoveEachIsRemoveOnEachKeyInABatch) {
+  std::mt19937_64 random(23);
+  std::vector<KeyedPoint> points;
+  std::set<std::pair<double, double>> taken;
+  for (int k = 0; points.size() < 300; ++k) {
+    const Point2 p = k % 3 ? Point2{double(random() % 1000) / 7.0, double(random() % 1000) / 7.0} : lattice_point(random);
+    if (taken.insert({p.x, p.y}).second) points.push_back({"s" + std::to_string(k), p, double(k), std::uint64_t(k)});
+  }
+  EditableTin at_once({.locate = LocateMethod::walk}), in_turn({.locate = LocateMethod::walk});
+  MeshMirror mirror_at_once, mirror_in_turn;
+  at_once.set_update_observer(&MeshMirror::follow, &mirror_at_once);
+  in_turn.set_update_observer(&MeshMirror::follow, &mirror_in_turn);
+  at_once.load(points);
+  in_turn.load(points);
+  std::vector<std::uint64_t> versions = {at_once.version()};
+  for (int round = 0; round < 6; ++round) {
+    std::vector<PointKey> keys;
+    for (int k = 0; k < 40; ++k) keys.push_back(points[random() % points.size()].key);  // Repeats, gone ones.
+    keys.push_back(PointKey("nobody"));
+    const bool outer = round == 4;
+    const KeyedPoint extra{"x" + std::to_string(round), {1000.5 + round, 3.25}, 1.0, 0};
+    if (outer) at_once.begin_batch(), in_turn.begin_batch(), at_once.add(extra), in_turn.add(extra);
+    std::size_t removed = 0;
+    in_turn.begin_batch();
+    for (const PointKey& key : keys) removed += in_turn.remove(key) ? 1 : 0;
+    in_turn.end_batch();
+    ASSERT_EQ(at_once.remove_each(keys), removed) << "round " << round;
+    if (outer) at_once.end_batch(), in_turn.end_batch();
+    ASSERT_GT(removed, 0u);
+    ASSERT_EQ(at_once.version(), in_turn.version());
+    ASSERT_EQ(at_once.version(), versions.back() + 1);
+    versions.push_back(at_once.version());
+    ASSERT_EQ(at_once.size(), in_turn.size());
+    for (const KeyedPoint& p : points) ASSERT_EQ(at_once.vertex_of(p.key), in_turn.vertex_of(p.key)) << p.key.view();
+    ASSERT_EQ(at_once.triangulation().finite_triangles(), in_turn.triangulation().finite_triangles());
+    ASSERT_EQ(triangles_of(at_once.triangulation(), mirror_at_once), triangles_of(at_once.triangulation()));
+  }
+  for (const std::uint64_t target : {versions[3], versions[1], versions[5], versions[0]}) {
+    ASSERT_TRUE(at_once.restore(target));
+    ASSERT_TRUE(in_turn.restore(target));
+    ASSERT_EQ(at_once.size(), in_turn.size());
+    for (const KeyedPoint& p : points) ASSERT_EQ(at_once.vertex_of(p.key), in_turn.vertex_of(p.key)) << p.key.view();
+    ASSERT_EQ(triangles_of(at_once.triangulation()), triangles_of(in_turn.triangulation()));
+    ASSERT_EQ(triangles_of(at_once.triangulation(), mirror_at_once), triangles_of(at_once.triangulation()));
+  }
+  EXPECT_EQ(at_once.size(), points.size());
+}
+
 TEST(PointSetSync, ReplacedPointSetsGiveWhatAFreshBuildGives) {
   EditableTin tin({.locate = LocateMethod::history_dag});
   MeshMirror mirror;

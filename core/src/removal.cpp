@@ -182,6 +182,83 @@ bool Triangulation::remove(VertexId p) {
   return true;
 }
 
+std::size_t Triangulation::remove_each(std::span<const VertexId> victims,
+                                       const std::function<void(std::size_t index)>& removed_one) {
+  // A removal's loads form a chain: p's link, p's first star triangle, then
+  // the ring from it both ways. Victims further ahead are taken a step
+  // further down that chain, each step reading only what an earlier step
+  // fetched, so that the misses of several future removals overlap with the
+  // present one. What an intermediate removal changes makes a fetch useless,
+  // never wrong: the steps only read live arrays and stop where a record no
+  // longer has the victim.
+  constexpr std::size_t link_ahead = 16, triangle_ahead = 8;
+  constexpr std::size_t ring_ahead[] = {4, 2, 1};  // Depth d + 1 of the ring, fetched d + 1 steps late.
+  const std::size_t n = victims.size();
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + link_ahead < n && victims[i + link_ahead].value() < vertex_triangle_.size())
+      prefetch(&vertex_triangle_[victims[i + link_ahead].value()]);
+    if (i + triangle_ahead < n) fetch_star_ahead(victims[i + triangle_ahead], 0);
+    for (int d = 0; d < 3; ++d)
+      if (i + ring_ahead[d] < n) fetch_star_ahead(victims[i + ring_ahead[d]], d + 1);
+    if (remove(victims[i])) {
+      ++removed;
+      if (removed_one) removed_one(i);
+    }
+  }
+  return removed;
+}
+
+void Triangulation::fetch_star_ahead(VertexId p, int depth) const {
+  if (p.value() >= vertex_triangle_.size()) return;
+  const TriangleId start = vertex_triangle_[p.value()];
+  if (start.is_none() || start.value() >= triangles_.size()) return;
+  if (depth == 0) {
+    prefetch(&triangles_[start.value()]);
+    return;
+  }
+  // Reads the ring to depth - 1 on both sides of p's triangle, fetches the
+  // next triangles, the outer neighbours and Gamma's points met.
+  const auto corner_of_p = [&](const TriangleRecord& record) {
+    return record.vertices[0] == p ? 0 : (record.vertices[1] == p ? 1 : record.vertices[2] == p ? 2 : -1);
+  };
+  const auto fetch = [&](TriangleId t) {
+    if (!t.is_none() && t.value() < triangles_.size()) prefetch(&triangles_[t.value()]);
+  };
+  const auto fetch_point = [&](VertexId q) {  // Its coordinates, and its link, which the removal rewrites.
+    if (q.value() < points_.size()) prefetch(&points_[q.value()]), prefetch(&vertex_triangle_[q.value()]);
+  };
+  const TriangleRecord& first = triangles_[start.value()];
+  const int k = corner_of_p(first);
+  if (k < 0) return;
+  TriangleId forward = first.neighbours[(k + 1) % 3], backward = first.neighbours[(k + 2) % 3];
+  if (depth == 1) {
+    fetch(forward), fetch(backward), fetch(first.neighbours[k]);
+    fetch_point(first.vertices[(k + 1) % 3]), fetch_point(first.vertices[(k + 2) % 3]);
+    return;
+  }
+  for (int d = 1; d < depth; ++d) {
+    if (forward.is_none() || backward.is_none() || forward.value() >= triangles_.size() ||
+        backward.value() >= triangles_.size())
+      return;
+    const TriangleRecord& ahead = triangles_[forward.value()];
+    const TriangleRecord& behind = triangles_[backward.value()];
+    const int i = corner_of_p(ahead), j = corner_of_p(behind);
+    if (i < 0 || j < 0) return;
+    if (d + 1 == depth) {
+      fetch(ahead.neighbours[i]), fetch(behind.neighbours[j]);
+      fetch_point(ahead.vertices[(i + 2) % 3]), fetch_point(behind.vertices[(j + 1) % 3]);
+    }
+    forward = ahead.neighbours[(i + 1) % 3];
+    backward = behind.neighbours[(j + 2) % 3];
+    if (forward == backward) {
+      if (d + 1 == depth) fetch(forward);
+      return;
+    }
+  }
+  fetch(forward), fetch(backward);
+}
+
 // The star is a ring of triangles, each known only once its neighbour has
 // been read: a chain of dependent loads, cache misses on a large TIN. It is
 // walked from both ends at once (counter-clockwise and clockwise from p's

@@ -197,6 +197,24 @@ EditResult EditableTin::remove(const PointKey& key) {
   return result;
 }
 
+std::size_t EditableTin::remove_each(std::span<const PointKey> keys) {
+  // The keys' vertices are looked up first, in one pass whose misses
+  // overlap; a key listed twice names a vertex already gone by its second
+  // turn, which the core passes over.
+  std::vector<VertexId> victims;
+  victims.reserve(keys.size());
+  for (const PointKey& key : keys) victims.push_back(vertex_of(key));
+  begin_batch();
+  const std::size_t removed = tin_.remove_each(victims, [&](std::size_t i) {
+    notify();
+    pending_.push_back({keys[i], victims[i], VertexId::none()});
+    set_key(keys[i], VertexId::none());
+    batch_changed_ = true;
+  });
+  end_batch();
+  return removed;
+}
+
 EditResult EditableTin::move(const KeyedPoint& point) {
   EditResult result;
   const VertexId old = vertex_of(point.key);

@@ -154,11 +154,20 @@ SyncReport PointSetSync::sync(std::span<const KeyedPoint> points) {
   current_ = points;
   current_index_.clear();
   tin_.begin_batch();
-  for (const KeyedPoint* old : gone) {
-    if (waiting_.erase(old->key)) continue;
-    tin_.remove(old->key);
-    ++report.removed;
-    promote_waiting_at(old->xy, report);
+  if (waiting_.empty()) {
+    // No duplicate waits to take a gone point's place: the removals go to
+    // the editor at once, which hands them to the core together.
+    std::vector<PointKey> keys;
+    keys.reserve(gone.size());
+    for (const KeyedPoint* old : gone) keys.push_back(old->key);
+    report.removed += tin_.remove_each(keys);
+  } else {
+    for (const KeyedPoint* old : gone) {
+      if (waiting_.erase(old->key)) continue;
+      tin_.remove(old->key);
+      ++report.removed;
+      promote_waiting_at(old->xy, report);
+    }
   }
   for (const auto& [now, before] : changed) {
     if (waiting_.erase(now->key)) {

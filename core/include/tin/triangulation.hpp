@@ -201,6 +201,16 @@ class Triangulation {
   // v is not live. The handle stays reserved: restoring an earlier version
   // brings the vertex back under the same handle.
   bool remove(VertexId v);
+  // Removes each vertex in turn, exactly as remove() on each would (one
+  // version each, the same triangles, journal and handles; a victim not live
+  // by its turn is passed over), and returns how many were removed. Knowing
+  // the next victims, it fetches their vertex links and stars into the cache
+  // ahead of their turn, so that a removal no longer starts from a cold
+  // chain of dependent loads. `removed`, when given, is called with the
+  // index of each victim just removed (last_update() is that removal's); it
+  // must not change the triangulation.
+  std::size_t remove_each(std::span<const VertexId> victims,
+                          const std::function<void(std::size_t index)>& removed = {});
 
   // --- Versions --------------------------------------------------------------
   // Every update that changes the TIN (an insertion, a removal, a batch) makes
@@ -390,7 +400,10 @@ class Triangulation {
   void merge_triangle(VertexId p);
   void merge_edge(VertexId p, VertexId a, VertexId b);
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
-  void remove_vertex(VertexId p, bool dag_follows);  // dag_follows: the DAG sees every step.
+  void remove_vertex(VertexId p, bool dag_follows);
+  // remove_each()'s step `depth` down the chain of p's star: 0 fetches p's
+  // first triangle, d > 0 the ring d triangles away from it both ways.
+  void fetch_star_ahead(VertexId p, int depth) const;  // dag_follows: the DAG sees every step.
   TriangleId slot_of_triangle(const std::array<VertexId, 3>& corners) const;  // The live slot with those corners.
   void gather_star(VertexId p);           // Gamma, the star triangles and their outer neighbours.
   bool star_delaunay_by_ears(VertexId p); // D_Gamma of removal_scratch_->gamma, in place; false: not found.

@@ -92,6 +92,15 @@ class EditableTin {
   // for the same key, as one version.
   EditResult move(const KeyedPoint& point);
 
+  // Removes the points of `keys` in turn, as one version (part of the batch
+  // under way, if any): the same TIN, keys and history as remove() on each
+  // inside a batch. A key that names no point by its turn (unknown, or
+  // removed by an earlier one of the list) is passed over. Returns how many
+  // points were removed. The core gets the vertices at once
+  // (Triangulation::remove_each), and fetches each next removal's star while
+  // it makes the present one.
+  std::size_t remove_each(std::span<const PointKey> keys);
+
   // Several edits as one version: begin_batch(), edits, end_batch(). An edit
   // that fails inside a batch changes nothing and the batch goes on.
   void begin_batch();
