@@ -60,25 +60,48 @@ CanonicalTriangles::CanonicalTriangles(Triangulation::TriangleSlots&& slots,
   // 0.26 s for these two, and the scatter 0.76 s against 0.41-0.55 s.
   // A dead slot's none is above every index, so it falls in neither half.
   const std::uint32_t middle = static_cast<std::uint32_t>(vertex_count / 2);
-  const auto by_least_index = [&](auto&& visit) {
-    std::jthread other([&] {
-      for (auto& slot : slots_)
-        if (const std::uint32_t a = slot.vertices[0].value(); a >= middle && a < vertex_count) visit(a, slot);
-    });
-    for (auto& slot : slots_)
-      if (const std::uint32_t a = slot.vertices[0].value(); a < middle) visit(a, slot);
+  // ahead(b, distance) is called for the slots `far` and `near` places
+  // ahead of the one visited, when their least index b is of the half: the
+  // count fetches b's counter, the scatter b's place, then where it points,
+  // so that more of the random accesses are in flight than the processor's
+  // window holds. At 10^7 points the scatter took 0.56-0.63 s so, against
+  // 0.79-0.90 s (the count 0.16-0.24 s against 0.19-0.21).
+  constexpr std::size_t far = 64, near = 32;
+  const auto by_least_index = [&](auto&& visit, auto&& ahead) {
+    const auto run = [&](std::uint32_t low, std::uint32_t high) {
+      const std::size_t count = slots_.size();
+      for (std::size_t s = 0; s < count; ++s) {
+        if (s + far < count)
+          if (const std::uint32_t b = slots_[s + far].vertices[0].value(); b >= low && b < high) ahead(b, far);
+        if (s + near < count)
+          if (const std::uint32_t b = slots_[s + near].vertices[0].value(); b >= low && b < high) ahead(b, near);
+        if (const std::uint32_t a = slots_[s].vertices[0].value(); a >= low && a < high) visit(a, slots_[s]);
+      }
+    };
+    std::jthread other([&] { run(middle, static_cast<std::uint32_t>(vertex_count)); });
+    run(0, middle);
   };
   // end_[k + 1] counts least index k, then becomes where k starts; the
   // scatter advances it to where k ends.
-  by_least_index([&](std::uint32_t a, const Triangulation::TriangleRecord&) { ++end_[a + 1]; });
+  by_least_index([&](std::uint32_t a, const Triangulation::TriangleRecord&) { ++end_[a + 1]; },
+                 [&](std::uint32_t b, std::size_t distance) {
+                   if (distance == near) __builtin_prefetch(&end_[b + 1], 1);
+                 });
   for (std::size_t k = 1; k <= vertex_count; ++k) end_[k] += end_[k - 1];
   // Slot `place`'s neighbours are written by one thread and read by none in
   // this pass (it reads corners only).
-  by_least_index([&](std::uint32_t a, const Triangulation::TriangleRecord& slot) {
-    auto& into = slots_[end_[a]++].neighbours;
-    into[0] = TriangleId(slot.vertices[1].value());
-    into[1] = TriangleId(slot.vertices[2].value());
-  });
+  by_least_index(
+      [&](std::uint32_t a, const Triangulation::TriangleRecord& slot) {
+        auto& into = slots_[end_[a]++].neighbours;
+        into[0] = TriangleId(slot.vertices[1].value());
+        into[1] = TriangleId(slot.vertices[2].value());
+      },
+      [&](std::uint32_t b, std::size_t distance) {
+        if (distance == far)
+          __builtin_prefetch(&end_[b], 1);
+        else
+          __builtin_prefetch(&slots_[end_[b]].neighbours, 1);
+      });
 }
 
 void CanonicalTriangles::each_block(const std::function<void(Block)>& take) const {
