@@ -400,10 +400,10 @@ class Triangulation {
   void merge_triangle(VertexId p);
   void merge_edge(VertexId p, VertexId a, VertexId b);
   void swap_test(VertexId p);  // SwapTest on the triangles queued in pending_swap_tests_.
-  void remove_vertex(VertexId p, bool dag_follows);
+  void remove_vertex(VertexId p, bool dag_follows);  // dag_follows: the DAG sees every step.
   // remove_each()'s step `depth` down the chain of p's star: 0 fetches p's
   // first triangle, d > 0 the ring d triangles away from it both ways.
-  void fetch_star_ahead(VertexId p, int depth) const;  // dag_follows: the DAG sees every step.
+  void fetch_star_ahead(VertexId p, int depth) const;
   TriangleId slot_of_triangle(const std::array<VertexId, 3>& corners) const;  // The live slot with those corners.
   void gather_star(VertexId p);           // Gamma, the star triangles and their outer neighbours.
   bool star_delaunay_by_ears(VertexId p); // D_Gamma of removal_scratch_->gamma, in place; false: not found.
