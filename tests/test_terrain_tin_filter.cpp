@@ -247,6 +247,53 @@ TEST(TerrainTINFilter, EditingAPIWithUndoRedoAndRestore) {
   EXPECT_TRUE(filter->ValidateTIN());
 }
 
+// A selection removed at once: one version, the TIN of the points left; an
+// unknown or repeated id changes nothing.
+TEST(TerrainTINFilter, RemovePointsIsOneVersionAndABadIdChangesNothing) {
+  auto points = uniform_points(3000, 8);
+  vtkNew<vtkTerrainTIN> filter;
+  filter->SetIdArrayName("PointNumber");
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < points.size(); ++i) ids.push_back(std::to_string(i));
+  filter->SetInputData(point_set(points, ids));
+  vtkNew<vtkStringArray> none_yet;
+  none_yet->InsertNextValue("1");
+  EXPECT_FALSE(filter->RemovePoints(none_yet));  // No TIN before the first update.
+  filter->Update();
+  const auto original = triangles_of(filter->GetOutput());
+  const vtkIdType start = filter->GetVersion();
+
+  vtkNew<vtkStringArray> selection;
+  std::vector<bool> gone(points.size(), false);
+  std::mt19937_64 random(4);
+  while (selection->GetNumberOfValues() < 400) {
+    const std::size_t i = random() % points.size();
+    if (!gone[i]) gone[i] = true, selection->InsertNextValue(ids[i]);
+  }
+  vtkNew<vtkStringArray> unknown, repeated;
+  for (vtkIdType k = 0; k < 10; ++k) unknown->InsertNextValue(selection->GetValue(k)), repeated->InsertNextValue(selection->GetValue(k));
+  unknown->InsertNextValue("nope");
+  repeated->InsertNextValue(selection->GetValue(3));
+  EXPECT_FALSE(filter->RemovePoints(unknown));
+  EXPECT_FALSE(filter->RemovePoints(repeated));
+  EXPECT_EQ(filter->GetVersion(), start);
+  EXPECT_EQ(filter->GetNumberOfTINPoints(), vtkIdType(points.size()));
+
+  ASSERT_TRUE(filter->RemovePoints(selection));
+  filter->Update();
+  EXPECT_EQ(filter->GetVersion(), start + 1);
+  EXPECT_EQ(field(filter->GetOutput(), "TIN_LastRemoved"), 400);
+  EXPECT_EQ(field(filter->GetOutput(), "TIN_LastRebuilt"), 0);
+  std::vector<std::array<double, 3>> left;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!gone[i]) left.push_back(points[i]);
+  EXPECT_EQ(triangles_of(filter->GetOutput()), cgal_triangles(left));
+  EXPECT_TRUE(filter->ValidateTIN());
+  ASSERT_TRUE(filter->Undo());
+  filter->Update();
+  EXPECT_EQ(triangles_of(filter->GetOutput()), original);
+}
+
 TEST(TerrainTINFilter, EditScriptAppliesOnceAndABadLineChangesNothing) {
   auto points = uniform_points(500, 4);
   vtkNew<vtkTerrainTIN> filter;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <type_traits>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "vtkAppendFilter.h"
@@ -881,6 +882,44 @@ bool vtkTerrainTIN::RemovePoint(const char* id)
     return false;
   }
   in.Record("remove", 0, 1, 0);
+  this->Modified();
+  return true;
+}
+
+bool vtkTerrainTIN::RemovePoints(vtkStringArray* ids)
+{
+  if (OnOtherRank())
+  {
+    return true;
+  }
+  Internals& in = *this->Internal;
+  const vtkIdType count = ids ? ids->GetNumberOfValues() : 0;
+  std::vector<tin::editing::PointKey> keys;
+  keys.reserve(static_cast<std::size_t>(count));
+  std::unordered_set<std::uint32_t> listed;  // The vertices named so far.
+  listed.reserve(static_cast<std::size_t>(count));
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    const std::string& id = ids->GetValue(k);
+    const tin::VertexId v = in.Built() ? in.Tin->vertex_of(id) : tin::VertexId::none();
+    if (v.is_none())
+    {
+      vtkErrorMacro("RemovePoints: no point with id '" << id << "' in the TIN");
+      return false;
+    }
+    if (!listed.insert(v.value()).second)
+    {
+      vtkErrorMacro("RemovePoints: id '" << id << "' is listed twice");
+      return false;
+    }
+    keys.emplace_back(id);
+  }
+  if (keys.empty())
+  {
+    return true;
+  }
+  const std::size_t removed = in.Tin->remove_each(keys);
+  in.Record("remove", 0, removed, 0);
   this->Modified();
   return true;
 }
