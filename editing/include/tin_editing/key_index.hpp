@@ -45,7 +45,11 @@ class KeyIndex {
   // until the next set() or erase().
   const VertexId* find(const PointKey& key) const {
     if (tags_.empty()) return nullptr;
-    const std::size_t at = probe(key, tag_of(key));
+    const std::uint32_t tag = tag_of(key);
+    // A key looked up is usually there, at its home slot: its entry is
+    // fetched beside the tag, so that the two misses overlap.
+    __builtin_prefetch(&entries_[tag & (tags_.size() - 1)]);
+    const std::size_t at = probe(key, tag);
     return tags_[at] == 0 ? nullptr : &entries_[at].vertex;
   }
 
