@@ -2,12 +2,15 @@
 // triangulator ParaView users have) on the same points in one run, and the
 // latency of one point edit on a large TIN through the editing API, through
 // a changed input and by a rebuild, plus the crossover where rebuilding a
-// changed input beats editing it (the filter's RebuildFraction).
+// changed input beats editing it (the filter's RebuildFraction), and a
+// selection of a tenth of the points removed one RemovePoint() at a time
+// against one RemovePoints().
 //
 //   tin-bench-plugin [--quick] [--json PATH]
 //
 // --quick: 10^4 points for the comparison and 10^5 for the edits (seconds);
 // the default adds vtkDelaunay2D at 10^5 (about 20 s) and edits at 10^6.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -19,10 +22,13 @@
 #include "vtkDelaunay2D.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTerrainTIN.h"
 
 namespace {
@@ -162,6 +168,51 @@ void edit_latency(std::size_t n, Json& json) {
   json.add(key + "_changed_input_ms", input_s * 1e3);
 }
 
+// A tenth of an n-point TIN's points, numbered by an id array, removed
+// through the editing API: one RemovePoint() each, against one
+// RemovePoints() of them all (one version), each then one Update().
+void selection_removal(std::size_t n, Json& json) {
+  const auto input = uniform_points(n, 13);
+  vtkNew<vtkIdTypeArray> numbers;
+  numbers->SetName("PointNumber");
+  numbers->SetNumberOfValues(static_cast<vtkIdType>(n));
+  for (vtkIdType i = 0; i < vtkIdType(n); ++i) numbers->SetValue(i, i);
+  input->GetPointData()->AddArray(numbers);
+  std::vector<vtkIdType> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = vtkIdType(i);
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(5));
+  vtkNew<vtkStringArray> ids;
+  for (std::size_t k = 0; k < n / 10; ++k) ids->InsertNextValue(std::to_string(order[k]));
+  double seconds[2], edit_seconds[2];  // With the Update, and the calls alone.
+  vtkIdType points_left[2];
+  for (int at_once = 0; at_once < 2; ++at_once) {
+    vtkNew<vtkTerrainTIN> filter;
+    filter->SetIdArrayName("PointNumber");
+    filter->SetInputData(input);
+    filter->Update();
+    const auto start = Clock::now();
+    if (at_once) {
+      filter->RemovePoints(ids);
+    } else {
+      for (vtkIdType k = 0; k < ids->GetNumberOfValues(); ++k) filter->RemovePoint(ids->GetValue(k).c_str());
+    }
+    edit_seconds[at_once] = seconds_since(start);
+    filter->Update();
+    seconds[at_once] = seconds_since(start);
+    points_left[at_once] = filter->GetNumberOfTINPoints();
+  }
+  std::printf("a tenth of %zu points removed, then Update(): one RemovePoint each %.3f s (the calls %.3f) | "
+              "RemovePoints %.3f s (the call %.3f) | %.2fx (points left %lld and %lld)\n",
+              n, seconds[0], edit_seconds[0], seconds[1], edit_seconds[1], seconds[0] / seconds[1],
+              (long long)points_left[0], (long long)points_left[1]);
+  const std::string key = "remove_tenth_" + std::to_string(n);
+  json.add(key + "_one_each_s", seconds[0]);
+  json.add(key + "_at_once_s", seconds[1]);
+  json.add(key + "_ratio", seconds[0] / seconds[1]);
+  json.add(key + "_one_each_calls_s", edit_seconds[0]);
+  json.add(key + "_at_once_call_s", edit_seconds[1]);
+}
+
 // A changed input with k moved points: edited (RebuildFraction 1) against
 // rebuilt (RebuildFraction 0).
 void crossover(std::size_t n, Json& json) {
@@ -213,6 +264,7 @@ int main(int argc, char** argv) {
   if (!quick) compare_with_delaunay2d("uniform-1e5", uniform_points(100000, 2), json);
   edit_latency(quick ? 100000 : 1000000, json);
   crossover(100000, json);
+  selection_removal(quick ? 100000 : 1000000, json);
   std::ofstream(json_path) << json.close();
   std::printf("wrote %s\n", json_path.c_str());
   return 0;

@@ -204,11 +204,11 @@ public:
   bool AddPoint(const char* id, double x, double y, double z);
   bool RemovePoint(const char* id);
   /**
-   * Removes the points of `ids` as one version: a selection deleted at once,
-   * faster than one RemovePoint() each (the core fetches each next removal's
-   * triangles while it makes the present one). Every id must name a point
-   * of the TIN, and none may be listed twice; otherwise nothing changes and
-   * it returns false, with an error naming the first bad id.
+   * Removes the points of `ids` as one version: a selection deleted at once
+   * (one undo step; the core fetches each next removal's triangles while it
+   * makes the present one). Every id must name a point of the TIN, and none
+   * may be listed twice; otherwise nothing changes and it returns false,
+   * with an error naming the first bad id.
    */
   bool RemovePoints(vtkStringArray* ids);
   bool MovePoint(const char* id, double x, double y, double z);
