@@ -220,9 +220,10 @@ int replay_command(const std::vector<std::string>& raw) {
       __builtin_prefetch(ahead + sizeof(EditCommand) - 1);
       if (name_of_command[at + kNameAhead] != IdRegistry::kNone) ids.prefetch_name(name_of_command[at + kNameAhead]);
     }
-    auto fail = [&](const std::string& reason) {
-      throw io::ParseError(script.string(), command.line, reason + " in '" + command.text + "'");
+    const auto fail_at = [&](const EditCommand& bad, const std::string& reason) {
+      throw io::ParseError(script.string(), bad.line, reason + " in '" + bad.text + "'");
     };
+    const auto fail = [&](const std::string& reason) { fail_at(command, reason); };
     switch (command.kind) {
       case EditCommand::Kind::add: {
         const std::uint32_t name = name_of_command[at];
@@ -246,14 +247,11 @@ int replay_command(const std::vector<std::string>& raw) {
         for (; end < commands.size() && end - at < kRemovalRun && commands[end].kind == EditCommand::Kind::remove;
              ++end) {
           const EditCommand& removal = commands[end];
-          const auto fail_removal = [&](const std::string& reason) {
-            throw io::ParseError(script.string(), removal.line, reason + " in '" + removal.text + "'");
-          };
           const std::uint32_t name = name_of_command[end];
-          if (name == IdRegistry::kNone) fail_removal("unknown id '" + removal.id + "'");
+          if (name == IdRegistry::kNone) fail_at(removal, "unknown id '" + removal.id + "'");
           const auto v = ids.live(tin, name);
           if (!v || std::find(victims.begin(), victims.end(), *v) != victims.end())
-            fail_removal("id '" + removal.id + "' is not in the TIN (removed or undone)");
+            fail_at(removal, "id '" + removal.id + "' is not in the TIN (removed or undone)");
           victims.push_back(*v);
         }
         removes += tin.remove_each(victims);
