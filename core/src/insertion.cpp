@@ -31,21 +31,14 @@ TriangleId Triangulation::make_triangle(VertexId a, VertexId b, VertexId c) {
   ++stats_.triangles_created;
   ++changes_in_update_;
   last_triangle_ = t;  // Every primitive ends by making a triangle, so this one is alive after it.
-  if (options_.record_changes) {
-    if (triangle_made_in_update_.size() <= t.value()) triangle_made_in_update_.resize(triangles_.size(), 0);
-    triangle_made_in_update_[t.value()] = update_number_;
-    created_in_update_.push_back(t);
-  }
+  if (options_.record_changes) record_made(t);
   return t;
 }
 
 void Triangulation::release_triangle(TriangleId t) {
-  // Only a triangle from before the update is "removed"; one made and killed
-  // within it never existed for a consumer.
-  const bool made_now =
-      t.value() < triangle_made_in_update_.size() && triangle_made_in_update_[t.value()] == update_number_;
-  if (options_.record_changes && !made_now && is_finite(t))
-    destroyed_in_update_.push_back(t);
+  // A triangle made and killed within the update never existed for a
+  // consumer: end_update() sees the slot's first event was its making.
+  if (options_.record_changes && is_finite(t)) record_killed(t);
   triangles_[t.value()].vertices[0] = VertexId::none();
   free_triangles_.push_back(t);
   if (watch_slots_) written_slots_.push_back(t);
@@ -57,10 +50,8 @@ void Triangulation::release_triangle(TriangleId t) {
 inline void Triangulation::remake_triangle(TriangleId t, VertexId a, VertexId b, VertexId c) {
   assert(!dag_ && !buckets_);
   if (options_.record_changes) {
-    if (triangle_made_in_update_.size() <= t.value()) triangle_made_in_update_.resize(triangles_.size(), 0);
-    if (triangle_made_in_update_[t.value()] != update_number_ && is_finite(t)) destroyed_in_update_.push_back(t);
-    triangle_made_in_update_[t.value()] = update_number_;
-    created_in_update_.push_back(t);
+    if (is_finite(t)) record_killed(t);
+    record_made(t);
   }
   triangles_[t.value()].vertices = {a, b, c};
   if (watch_slots_) written_slots_.push_back(t);

@@ -176,7 +176,7 @@ void Triangulation::rewrite_star(VertexId p) {
   // the cells then overwrite those that are reused.
   if (options_.record_changes)
     for (int i = 0; i < k; ++i)
-      if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) destroyed_in_update_.push_back(scratch.fan[i]);
+      if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) record_killed(scratch.fan[i]);
   for (int i = 0; i < k; ++i) triangles_[scratch.fan[i].value()].vertices[0] = VertexId::none();
 
   // Slots and rotations, swap by swap. rotation[c] is the corner of cell c
@@ -273,13 +273,8 @@ void Triangulation::rewrite_star(VertexId p) {
   const std::size_t made = cells.size();
   stats_.triangles_created += made;
   changes_in_update_ += made;
-  if (options_.record_changes) {
-    if (triangle_made_in_update_.size() < triangles_.size()) triangle_made_in_update_.resize(triangles_.size(), 0);
-    for (const TriangleId slot : slot_of_cell) {
-      triangle_made_in_update_[slot.value()] = update_number_;
-      created_in_update_.push_back(slot);
-    }
-  }
+  if (options_.record_changes)
+    for (const TriangleId slot : slot_of_cell) record_made(slot);
 }
 
 }  // namespace tin

@@ -157,7 +157,7 @@ MemoryUsage Triangulation::memory_usage() const {
   MemoryUsage usage;
   usage.mesh_bytes = bytes(points_) + bytes(elevations_) + bytes(vertex_triangle_) + bytes(user_ids_) +
                      has_user_id_.capacity() / 8 + bytes(triangles_) +
-                     bytes(free_triangles_) + bytes(triangle_made_in_update_);
+                     bytes(free_triangles_);
   if (dag_) usage.history_bytes += dag_->memory_bytes();
   usage.history_bytes += journal_->memory_bytes();
   if (buckets_) usage.history_bytes += buckets_->memory_bytes();
@@ -176,10 +176,8 @@ VertexId Triangulation::add_vertex_slot(Point2 p, double z) {
 void Triangulation::begin_update(bool new_version, bool keeps_dag_checkpoint) {
   if (dag_ && !keeps_dag_checkpoint) dag_->drop_checkpoint();
   revertible_insertion_ = VertexId::none();
-  created_in_update_.clear();
-  destroyed_in_update_.clear();
+  slot_events_.clear();
   changes_in_update_ = 0;
-  ++update_number_;
   if (new_version) journal_->begin_version();
 }
 
@@ -188,34 +186,36 @@ void Triangulation::end_update(std::size_t requests, bool new_version) {
   last_update_.removed.clear();
   last_update_.added.clear();
   if (options_.record_changes) {
-    // A pre-existing slot is destroyed at most once (a reused slot carries this
-    // update's number); a slot may be made more than once, so keep its latest
-    // triangle if that one is alive and finite. The lists are sorted, so that
-    // two ways to the same update give the same lists; an edit's dozen slots
-    // are sorted by insertion, cheaper at that size than std::sort's setup.
-    auto sort_slots = [](std::vector<TriangleId>& slots) {
-      if (slots.size() > 32) {
-        std::sort(slots.begin(), slots.end());
-        return;
-      }
-      for (std::size_t i = 1; i < slots.size(); ++i) {
-        const TriangleId t = slots[i];
+    // The events sorted by slot, each slot's in the order they happened
+    // (stable). A slot whose first event is a kill held a finite triangle from
+    // before the update, which died: removed. A slot whose last event is a
+    // making holds a triangle of the update: added, if finite (it may have
+    // been killed since as a frame triangle, which is not recorded). The
+    // lists come out sorted, so that two ways to the same update give the
+    // same lists. An edit's couple of dozen events are sorted by insertion,
+    // cheaper at that size than a library sort's setup.
+    auto slot_of = [](std::uint64_t event) { return event >> 1; };
+    if (slot_events_.size() > 32) {
+      std::stable_sort(slot_events_.begin(), slot_events_.end(),
+                       [&](std::uint64_t a, std::uint64_t b) { return slot_of(a) < slot_of(b); });
+    } else {
+      for (std::size_t i = 1; i < slot_events_.size(); ++i) {
+        const std::uint64_t event = slot_events_[i];
         std::size_t j = i;
-        for (; j > 0 && t < slots[j - 1]; --j) slots[j] = slots[j - 1];
-        slots[j] = t;
+        for (; j > 0 && slot_of(event) < slot_of(slot_events_[j - 1]); --j) slot_events_[j] = slot_events_[j - 1];
+        slot_events_[j] = event;
       }
-    };
-    last_update_.removed.swap(destroyed_in_update_);  // The old list's buffer is reused for the next update.
-    sort_slots(last_update_.removed);
-    sort_slots(created_in_update_);
-    TriangleId previous = TriangleId::none();
-    for (TriangleId t : created_in_update_) {
-      if (t != previous && is_finite(t)) last_update_.added.push_back(t);
-      previous = t;
+    }
+    for (std::size_t first = 0; first < slot_events_.size();) {
+      std::size_t last = first;
+      while (last + 1 < slot_events_.size() && slot_of(slot_events_[last + 1]) == slot_of(slot_events_[first])) ++last;
+      const TriangleId slot(static_cast<std::uint32_t>(slot_of(slot_events_[first])));
+      if ((slot_events_[first] & 1) == 0) last_update_.removed.push_back(slot);
+      if ((slot_events_[last] & 1) == 1 && is_finite(slot)) last_update_.added.push_back(slot);
+      first = last + 1;
     }
   }
-  created_in_update_.clear();
-  destroyed_in_update_.clear();
+  slot_events_.clear();
   // Section 4: reorganize when t - t0 > n(t).
   requests_ += requests;
   if (options_.reorganize && dag_ && requests_ - requests_at_reorganization_ > live_vertex_count_) reorganize();

@@ -455,13 +455,15 @@ class Triangulation {
 
   Statistics stats_;
   UpdateDelta last_update_;
-  // Change recording (Options::record_changes): the update each slot's
-  // triangle was made in, and the slots made and the older finite triangles
-  // killed by the current update.
-  std::vector<std::uint32_t> triangle_made_in_update_;
-  std::uint32_t update_number_ = 0;
-  std::vector<TriangleId> created_in_update_;
-  std::vector<TriangleId> destroyed_in_update_;
+  // Change recording (Options::record_changes): what the current update did
+  // to slots, in order, as (slot << 1) | 1 for a triangle made and
+  // (slot << 1) for a finite triangle killed. end_update() reads each slot's
+  // first and last event from it; a stamp per slot of the update that made its
+  // triangle, which this list replaced, cost a cache miss for each triangle
+  // an edit touched.
+  std::vector<std::uint64_t> slot_events_;
+  void record_made(TriangleId t) { slot_events_.push_back(std::uint64_t{t.value()} << 1 | 1); }
+  void record_killed(TriangleId t) { slot_events_.push_back(std::uint64_t{t.value()} << 1); }
   std::vector<TriangleId> pending_swap_tests_;   // SwapTest's explicit stack.
   bool watch_slots_ = false;
   std::vector<TriangleId> written_slots_;  // set_slot_watch(): slots whose corners changed.
