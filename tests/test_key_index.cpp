@@ -1,37 +1,54 @@
 // EditableTin's key index (editing/include/tin_editing/key_index.hpp)
 // against std::unordered_map: keys short and long (past a point key's 30
-// inline bytes), keys whose hashes share a home slot, erasures in every
-// position of a run of colliding keys, and growth from empty.
+// inline bytes), held by their vertex or spelled out, keys whose hashes
+// share a home slot, erasures in every position of a run of colliding keys,
+// a key moving between its vertex and its spelling, and growth from empty.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <random>
+#include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
-#include <string>
-#include <unordered_map>
 
 #include "tin_editing/key_index.hpp"
 
 namespace tin::editing {
 namespace {
 
-std::string random_key(std::mt19937_64& random, std::size_t range) {
-  const std::size_t n = random() % range;
-  // Every fourth key is long, sharing its first 30 bytes with the others.
-  return random() % 4 == 0 ? std::string(30, 'k') + std::to_string(n) : std::to_string(n);
+// Vertex 2n is named std::to_string(n), vertex 2n + 1 the long key of n,
+// which shares its first 30 bytes with every other long key.
+std::string long_key(std::size_t n) { return std::string(30, 'k') + std::to_string(n); }
+std::string key_of_vertex(VertexId v) {
+  return v.value() % 2 == 0 ? std::to_string(v.value() / 2) : long_key(v.value() / 2);
 }
+VertexId vertex_named(std::size_t n, bool long_one) { return VertexId(static_cast<std::uint32_t>(2 * n + long_one)); }
+
+// The index's key_of: the names above, counted, so that a test can see the
+// index asks for a vertex's key only where a tag agrees.
+// The index compares each key it is given before it asks for the next.
+struct Names {
+  mutable std::string last;
+  mutable std::size_t asked = 0;
+  std::string_view operator()(VertexId v) const {
+    ++asked;
+    last = key_of_vertex(v);
+    return last;
+  }
+};
 
 void expect_same(const KeyIndex& index, const std::unordered_map<std::string, VertexId>& reference,
-                 std::size_t range) {
+                 std::size_t range, const Names& names) {
   ASSERT_EQ(index.size(), reference.size());
   for (std::size_t n = 0; n < range; ++n)
-    for (const std::string& key : {std::to_string(n), std::string(30, 'k') + std::to_string(n)}) {
-      const VertexId* found = index.find(key);
+    for (const std::string& key : {std::to_string(n), long_key(n)}) {
+      const std::optional<VertexId> found = index.find(key, names);
       const auto it = reference.find(key);
-      ASSERT_EQ(found != nullptr, it != reference.end()) << key;
+      ASSERT_EQ(found.has_value(), it != reference.end()) << key;
       if (found) {
         ASSERT_EQ(*found, it->second) << key;
       }
@@ -42,93 +59,142 @@ TEST(KeyIndex, AgreesWithAMap) {
   for (const std::size_t range : {8u, 300u, 20000u}) {
     std::mt19937_64 random(range);
     KeyIndex index;
+    Names names;
     std::unordered_map<std::string, VertexId> reference;
     for (int step = 0; step < 60000; ++step) {
-      const std::string key = random_key(random, range);
-      switch (random() % 3) {
+      const std::size_t n = random() % range;
+      const bool long_one = random() % 4 == 0;
+      const std::string key = long_one ? long_key(n) : std::to_string(n);
+      switch (random() % 4) {
         case 0:
-        case 1: {
-          const VertexId v = random() % 5 == 0 ? VertexId::none() : VertexId(static_cast<std::uint32_t>(random() % 1000));
-          index.set(key, v);
+        case 1:
+          index.set_named(key, vertex_named(n, long_one), names);
+          reference[key] = vertex_named(n, long_one);
+          break;
+        case 2: {
+          // Spelled: naming no point, or a vertex whose key the owner does not keep.
+          const VertexId v =
+              random() % 2 == 0 ? VertexId::none() : VertexId(static_cast<std::uint32_t>(1000000 + random() % 1000));
+          index.set_spelled(key, v, names);
           reference[key] = v;
           break;
         }
         default:
-          index.erase(key);
+          index.erase(key, names);
           reference.erase(key);
       }
-      if (step % 5000 == 0) expect_same(index, reference, range);
+      if (step % 5000 == 0) expect_same(index, reference, range, names);
     }
-    expect_same(index, reference, range);
+    expect_same(index, reference, range, names);
   }
 }
 
 // A small table holds long runs of keys probing from neighbouring homes;
 // erasing each one of a run, then all of them, must keep every other key
-// reachable (the shift back moves only entries whose home allows it).
+// reachable (the shift back moves only slots whose home allows it). Every
+// third key is spelled, so that shifted slots keep their spelled entries.
 TEST(KeyIndex, ErasesInsideRunsOfCollidingKeys) {
+  Names names;
   for (int victim = 0; victim < 12; ++victim) {
     KeyIndex index;
     index.reserve(12);  // 16 slots: twelve keys make long runs.
     std::unordered_map<std::string, VertexId> reference;
     for (std::uint32_t n = 0; n < 12; ++n) {
-      index.set(std::to_string(n), VertexId(n));
-      reference[std::to_string(n)] = VertexId(n);
+      const VertexId v = n % 3 == 0 ? VertexId(5000 + n) : vertex_named(n, false);
+      if (n % 3 == 0)
+        index.set_spelled(std::to_string(n), v, names);
+      else
+        index.set_named(std::to_string(n), v, names);
+      reference[std::to_string(n)] = v;
     }
-    index.erase(std::to_string(victim));
+    index.erase(std::to_string(victim), names);
     reference.erase(std::to_string(victim));
-    expect_same(index, reference, 12);
+    expect_same(index, reference, 12, names);
     for (std::uint32_t n = 0; n < 12; ++n) {
-      index.erase(std::to_string((n * 5 + victim) % 12));
+      index.erase(std::to_string((n * 5 + victim) % 12), names);
       reference.erase(std::to_string((n * 5 + victim) % 12));
-      expect_same(index, reference, 12);
+      expect_same(index, reference, 12, names);
     }
     EXPECT_EQ(index.size(), 0u);
   }
 }
 
 // Two different keys with the same 31 hash bits a slot keeps (found by a
-// birthday search): the keys themselves must still tell them apart.
+// birthday search): the keys themselves, a vertex's or spelled, must still
+// tell them apart, and the index asks for a vertex's key only when the tags
+// agree.
 TEST(KeyIndex, KeysWithTheSameHashBitsStayApart) {
-  std::vector<std::pair<std::uint32_t, std::string>> tagged;
-  for (int n = 0; n < (1 << 18); ++n) {
-    const std::string key = "c" + std::to_string(n);
-    tagged.push_back({static_cast<std::uint32_t>(std::hash<std::string_view>{}(key) & 0x7FFFFFFFu), key});
-  }
+  std::vector<std::pair<std::uint32_t, std::size_t>> tagged;
+  for (std::size_t n = 0; n < (1 << 18); ++n)
+    tagged.push_back({static_cast<std::uint32_t>(std::hash<std::string_view>{}(std::to_string(n)) & 0x7FFFFFFFu), n});
   std::sort(tagged.begin(), tagged.end());
   std::size_t pair = 0;
   while (pair + 1 < tagged.size() && tagged[pair].first != tagged[pair + 1].first) ++pair;
   ASSERT_LT(pair + 1, tagged.size()) << "no two keys share their hash bits";
-  const std::string& a = tagged[pair].second;
-  const std::string& b = tagged[pair + 1].second;
+  const std::size_t a = tagged[pair].second, b = tagged[pair + 1].second;
+  const std::string key_a = std::to_string(a), key_b = std::to_string(b);
+  for (const bool spell_a : {false, true}) {
+    KeyIndex index;
+    Names names;
+    if (spell_a)
+      index.set_spelled(key_a, vertex_named(a, false), names);
+    else
+      index.set_named(key_a, vertex_named(a, false), names);
+    names.asked = 0;
+    EXPECT_EQ(index.find(key_b, names), std::nullopt);
+    EXPECT_EQ(names.asked, spell_a ? 0u : 1u);  // The tags agree: a's key is read to tell b from it.
+    index.set_named(key_b, vertex_named(b, false), names);
+    EXPECT_EQ(index.size(), 2u);
+    EXPECT_EQ(index.find(key_a, names), vertex_named(a, false));
+    EXPECT_EQ(index.find(key_b, names), vertex_named(b, false));
+    index.erase(key_a, names);
+    EXPECT_EQ(index.find(key_a, names), std::nullopt);
+    EXPECT_EQ(index.find(key_b, names), vertex_named(b, false));
+  }
+}
+
+// A key goes from its vertex to its spelling and back (a point hidden, then
+// back under its key, over an adopted TIN), and spelled entries are reused.
+TEST(KeyIndex, AKeyMovesBetweenItsVertexAndItsSpelling) {
   KeyIndex index;
-  index.set(a, VertexId(1));
-  EXPECT_EQ(index.find(b), nullptr);
-  index.set(b, VertexId(2));
-  EXPECT_EQ(index.size(), 2u);
-  EXPECT_EQ(*index.find(a), VertexId(1));
-  EXPECT_EQ(*index.find(b), VertexId(2));
-  index.erase(a);
-  EXPECT_EQ(index.find(a), nullptr);
-  EXPECT_EQ(*index.find(b), VertexId(2));
+  Names names;
+  for (int round = 0; round < 3; ++round) {
+    for (std::size_t n = 0; n < 100; ++n) index.set_named(std::to_string(n), vertex_named(n, false), names);
+    for (std::size_t n = 0; n < 100; n += 2) index.set_spelled(std::to_string(n), VertexId::none(), names);
+    for (std::size_t n = 0; n < 100; n += 4) index.set_named(std::to_string(n), vertex_named(n, false), names);
+    EXPECT_EQ(index.size(), 100u);
+    for (std::size_t n = 0; n < 100; ++n)
+      EXPECT_EQ(index.find(std::to_string(n), names), n % 4 == 2 ? VertexId::none() : vertex_named(n, false)) << n;
+    for (std::size_t n = 0; n < 100; n += 3) index.erase(std::to_string(n), names);
+    for (std::size_t n = 0; n < 100; ++n) {
+      const std::optional<VertexId> found = index.find(std::to_string(n), names);
+      if (n % 3 == 0)
+        EXPECT_EQ(found, std::nullopt) << n;
+      else
+        EXPECT_EQ(found, n % 4 == 2 ? VertexId::none() : vertex_named(n, false)) << n;
+    }
+  }
 }
 
 TEST(KeyIndex, EmptyIndexAndClear) {
   KeyIndex index;
-  EXPECT_EQ(index.find("a"), nullptr);
-  index.erase("a");
-  index.set("a", VertexId(3));
-  index.set("", VertexId(4));
-  index.set("a", VertexId(5));
-  ASSERT_NE(index.find("a"), nullptr);
-  EXPECT_EQ(*index.find("a"), VertexId(5));
-  EXPECT_EQ(*index.find(""), VertexId(4));
+  Names names;
+  EXPECT_EQ(index.find("a", names), std::nullopt);
+  index.erase("a", names);
+  index.set_spelled("a", VertexId(3), names);
+  index.set_spelled("", VertexId(4), names);
+  index.set_spelled("a", VertexId(5), names);
+  EXPECT_EQ(index.find("a", names), VertexId(5));
+  EXPECT_EQ(index.find("", names), VertexId(4));
   EXPECT_EQ(index.size(), 2u);
+  index.set_named("0", vertex_named(0, false), names);
+  EXPECT_EQ(index.size(), 3u);
   index.clear();
   EXPECT_EQ(index.size(), 0u);
-  EXPECT_EQ(index.find("a"), nullptr);
-  index.set("b", VertexId(1));
-  EXPECT_EQ(*index.find("b"), VertexId(1));
+  EXPECT_EQ(index.find("a", names), std::nullopt);
+  EXPECT_EQ(index.find("0", names), std::nullopt);
+  index.set_spelled("b", VertexId(1), names);
+  EXPECT_EQ(index.find("b", names), VertexId(1));
 }
 
 }  // namespace

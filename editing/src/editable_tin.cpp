@@ -30,8 +30,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   key_index_ready_ = false;
   directory_ = nullptr;
   named_from_ = 0;
-  key_of_vertex_.clear();
-  row_of_vertex_.clear();
+  names_.clear();
   std::vector<Point2> xy(points.size());
   std::vector<double> z(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) xy[i] = points[i].xy, z[i] = points[i].z;
@@ -43,8 +42,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   for (const DuplicatePoint& d : batch.duplicates) duplicates.push_back(d.input_index);
   std::vector<bool> repeated(points.size(), false);
   for (std::size_t i : duplicates) repeated[i] = true;
-  key_of_vertex_.resize(tin_.vertex_slot_count());
-  row_of_vertex_.resize(tin_.vertex_slot_count());
+  names_.resize(tin_.vertex_slot_count());
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!repeated[i]) name_vertex(batch.vertex_of_input[i], points[i]);
   start_history();
@@ -59,8 +57,7 @@ void EditableTin::adopt(Triangulation tin, const KeyDirectory& directory) {
   key_index_ready_ = true;
   directory_ = &directory;
   named_from_ = static_cast<std::uint32_t>(tin_.vertex_slot_count());
-  key_of_vertex_.clear();
-  row_of_vertex_.clear();
+  names_.clear();
   start_history();
 }
 
@@ -80,34 +77,33 @@ void EditableTin::name_vertex(VertexId v, const KeyedPoint& point) {
   // Handles before named_from_ are the directory's: an insertion never reuses one.
   assert(v.value() >= named_from_);
   const std::size_t k = v.value() - named_from_;
-  if (key_of_vertex_.size() <= k) {
-    key_of_vertex_.resize(k + 1);
-    row_of_vertex_.resize(k + 1);
-  }
-  key_of_vertex_[k] = point.key;
-  row_of_vertex_[k] = point.row;
+  if (names_.size() <= k) names_.resize(k + 1);
+  names_[k] = {point.key, point.row};
 }
 
 void EditableTin::ensure_key_index() const {
   if (key_index_ready_) return;
   vertex_of_key_.reserve(tin_.vertex_count());
-  for (std::uint32_t k = 0; k < key_of_vertex_.size(); ++k)
-    if (tin_.is_live(VertexId(named_from_ + k))) vertex_of_key_.set(key_of_vertex_[k], VertexId(named_from_ + k));
+  for (std::uint32_t k = 0; k < names_.size(); ++k)
+    if (tin_.is_live(VertexId(named_from_ + k)))
+      vertex_of_key_.set_named(names_[k].key.view(), VertexId(named_from_ + k), key_of_named());
   key_index_ready_ = true;
 }
 
 VertexId EditableTin::vertex_of(const PointKey& key) const {
   ensure_key_index();
-  if (const VertexId* v = vertex_of_key_.find(key)) return *v;
+  if (const std::optional<VertexId> v = vertex_of_key_.find(key.view(), key_of_named())) return *v;
   return directory_ ? directory_->vertex_of(key) : VertexId::none();
 }
 
 void EditableTin::set_key(const PointKey& key, VertexId v) {
   ensure_key_index();
   if (v.is_none() && !directory_)
-    vertex_of_key_.erase(key);
+    vertex_of_key_.erase(key.view(), key_of_named());
+  else if (!v.is_none() && v.value() >= named_from_)
+    vertex_of_key_.set_named(key.view(), v, key_of_named());
   else
-    vertex_of_key_.set(key, v);  // Over a directory, none hides the key's point at adoption.
+    vertex_of_key_.set_spelled(key.view(), v, key_of_named());  // Over a directory, none hides the key's point at adoption.
 }
 
 void EditableTin::open_version() {

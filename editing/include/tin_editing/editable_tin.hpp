@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <string_view>
 #include <span>
 #include <string>
 #include <vector>
@@ -124,10 +125,10 @@ class EditableTin {
   // The live vertex the key names, or none.
   VertexId vertex_of(const PointKey& key) const;
   PointKey key_of(VertexId v) const {
-    return v.value() < named_from_ ? directory_->key_of(v) : key_of_vertex_[v.value() - named_from_];
+    return v.value() < named_from_ ? directory_->key_of(v) : names_[v.value() - named_from_].key;
   }
   std::uint64_t row_of(VertexId v) const {
-    return v.value() < named_from_ ? directory_->row_of(v) : row_of_vertex_[v.value() - named_from_];
+    return v.value() < named_from_ ? directory_->row_of(v) : names_[v.value() - named_from_].row;
   }
   // An observer (a MeshMirror) is told of every core update, one by one, so
   // that it can follow an edit made of several: `rebuilt` after a load (the
@@ -164,20 +165,32 @@ class EditableTin {
   void set_key(const PointKey& key, VertexId v);
   void ensure_key_index() const;
   void name_vertex(VertexId v, const KeyedPoint& point);
+  // What the key index compares a key with: the key of one of our named
+  // vertices (handle named_from_ on).
+  struct KeyOfNamed {
+    const EditableTin* tin;
+    std::string_view operator()(VertexId v) const { return tin->names_[v.value() - tin->named_from_].key.view(); }
+  };
+  KeyOfNamed key_of_named() const { return {this}; }
 
   Options options_;  // Before tin_, which is made from it.
   Triangulation tin_;
   // Live vertices by key, built at the first look-up after a load (a batch
   // build that is never edited by key needs none). After adopt(), only the
   // keys edited since, over the directory (none: the key's point is gone).
+  // It holds our named vertices by reference, comparing keys with names_.
   mutable KeyIndex vertex_of_key_;
   mutable bool key_index_ready_ = true;
   const KeyDirectory* directory_ = nullptr;
-  // Keys and rows by handle, kept after removal, from handle named_from_ on
-  // (the ones before are the directory's).
+  // Key and row by handle, kept after removal, from handle named_from_ on
+  // (the ones before are the directory's). Side by side, so that naming an
+  // inserted vertex writes one record.
+  struct Name {
+    PointKey key;
+    std::uint64_t row = 0;
+  };
   std::uint32_t named_from_ = 0;
-  std::vector<PointKey> key_of_vertex_;
-  std::vector<std::uint64_t> row_of_vertex_;
+  std::vector<Name> names_;
   // versions_[k] is editor version first_version_ + k; the changes of
   // versions_[0] are never replayed (it is where the kept history starts).
   // Versions the core's journal no longer reaches are dropped from the front.

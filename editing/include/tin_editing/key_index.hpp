@@ -2,12 +2,12 @@
 // up, set and erased once or twice per edit, for millions of keys.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <memory>
+#include <optional>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "tin/ids.hpp"
@@ -16,117 +16,167 @@
 namespace tin::editing {
 
 // Open addressing with linear probing, at most three quarters full, erased
-// by shifting the following entries back (no tombstones, so a long editing
-// session's churn never slows the probes). Two arrays side by side: per
-// slot 31 bits of its key's hash (a tag, 4 bytes), and the entry, the key
-// itself (a point key keeps up to 30 bytes inline) and its vertex (40
-// bytes). A probe runs over the tags and reads an entry only where the tag
-// agrees: looking up a new key (every add does) reads the tags alone, a
-// tenth of the table's bytes, so they mostly stay in cache where the
-// entries of a million keys cannot; a key that is there costs one entry.
-// (One array of 40-byte slots cost the add a cache miss; a node-based map
-// read a bucket and a node, and allocated and freed a node for each key.)
+// by shifting the following slots back (no tombstones, so a long editing
+// session's churn never slows the probes). A slot is 8 bytes: 31 bits of its
+// key's hash (a tag; 0 marks an empty slot) and a reference.
+//
+// The reference is, nearly always, the key's vertex itself: the owner keeps
+// each vertex's key (EditableTin names every vertex it inserts), and a probe
+// whose tag agrees compares the key with the vertex's own, through the
+// `key_of` the owner passes in. So the index holds no copy of the keys: a
+// key that is there costs its slot and its vertex's key, a new key its slots
+// alone. (Slots of 40 bytes holding the key, beside 4-byte tags, cost 115
+// bytes a key at 10^5 keys, the add a cache miss to write its key, and the
+// erase the moves of whole keys.) A key whose vertex cannot spell it (a key hidden as naming no
+// point, over an adopted TIN's directory; a vertex of the directory's) is
+// kept spelled out in a side list, and its slot refers to that entry instead.
+//
+// `key_of(VertexId) -> std::string_view` gives the key of a vertex set by
+// set_named(); it is called only for those, and must keep answering the same
+// for as long as the index holds the vertex.
 class KeyIndex {
  public:
   std::size_t size() const { return size_; }
   void clear() {
-    tags_.clear();
-    entries_.clear();
+    slots_.clear();
+    spelled_.clear();
+    free_spelled_.clear();
     size_ = 0;
   }
   // Room for `keys` keys without growing.
   void reserve(std::size_t keys) {
-    std::size_t slots = 16;
-    while (3 * slots < 4 * keys) slots *= 2;
-    if (slots > tags_.size()) rehash(slots);
+    std::size_t slot_count = 16;
+    while (3 * slot_count < 4 * keys) slot_count *= 2;
+    if (slot_count > slots_.size()) rehash(slot_count);
   }
 
-  // The vertex of `key`, or null when the index has not got the key. Valid
-  // until the next set() or erase().
-  const VertexId* find(const PointKey& key) const {
-    if (tags_.empty()) return nullptr;
-    const std::uint32_t tag = tag_of(key);
-    // A key looked up is usually there, at its home slot: its entry is
-    // fetched beside the tag, so that the two misses overlap.
-    __builtin_prefetch(&entries_[tag & (tags_.size() - 1)]);
-    const std::size_t at = probe(key, tag);
-    return tags_[at] == 0 ? nullptr : &entries_[at].vertex;
+  // The vertex `key` names (none for a key set so), or nullopt when the
+  // index has not got the key.
+  template <class KeyOf>
+  std::optional<VertexId> find(std::string_view key, const KeyOf& key_of) const {
+    if (slots_.empty()) return std::nullopt;
+    const Slot& slot = slots_[probe(key, tag_of(key), key_of)];
+    if (slot.tag == 0) return std::nullopt;
+    return is_spelled(slot.reference) ? spelled_[slot.reference & kIndexBits].vertex : VertexId(slot.reference);
   }
 
-  // Makes `key` name `vertex`, adding the key when it is new.
-  void set(const PointKey& key, VertexId vertex) {
-    if (4 * (size_ + 1) > 3 * tags_.size()) rehash(tags_.empty() ? 16 : 2 * tags_.size());
-    const std::uint32_t tag = tag_of(key);
-    const std::size_t at = probe(key, tag);
-    if (tags_[at] == 0) {
-      // An empty slot's key is the empty key, which owns nothing, so the
-      // new key is made over it unread: an assignment would first read the
-      // entry (to free what it held), and that read, not in cache for a new
-      // key's random slot, is what the add would wait for; stores need not.
-      std::construct_at(&entries_[at].key, key);
-      tags_[at] = tag;
-      ++size_;
+  // Makes `key` name `vertex`, whose own key (key_of(vertex)) it is.
+  template <class KeyOf>
+  void set_named(std::string_view key, VertexId vertex, const KeyOf& key_of) {
+    assert(!vertex.is_none() && !is_spelled(vertex.value()) && key_of(vertex) == key);
+    Slot& slot = slot_for(key, key_of);
+    if (slot.tag != 0 && is_spelled(slot.reference)) release_spelled(slot.reference);
+    slot.reference = vertex.value();
+  }
+
+  // Makes `key` name `vertex` (none, or a vertex whose key the owner does
+  // not keep), keeping the key's spelling.
+  template <class KeyOf>
+  void set_spelled(std::string_view key, VertexId vertex, const KeyOf& key_of) {
+    Slot& slot = slot_for(key, key_of);
+    if (is_spelled(slot.reference)) {
+      spelled_[slot.reference & kIndexBits].vertex = vertex;
+      return;
     }
-    entries_[at].vertex = vertex;
+    std::uint32_t at;
+    if (free_spelled_.empty()) {
+      at = static_cast<std::uint32_t>(spelled_.size());
+      spelled_.push_back({PointKey(key), vertex});
+    } else {
+      at = free_spelled_.back();
+      free_spelled_.pop_back();
+      spelled_[at] = {PointKey(key), vertex};
+    }
+    slot.reference = kSpelled | at;
   }
 
   // Drops `key` (nothing when the index has not got it).
-  void erase(const PointKey& key) {
-    if (tags_.empty()) return;
-    std::size_t hole = probe(key, tag_of(key));
-    if (tags_[hole] == 0) return;
+  template <class KeyOf>
+  void erase(std::string_view key, const KeyOf& key_of) {
+    if (slots_.empty()) return;
+    std::size_t hole = probe(key, tag_of(key), key_of);
+    if (slots_[hole].tag == 0) return;
+    if (is_spelled(slots_[hole].reference)) release_spelled(slots_[hole].reference);
     --size_;
-    const std::size_t mask = tags_.size() - 1;
-    // Every entry after the hole, up to the next empty slot, whose home is
-    // not strictly between the hole and it moves into the hole, which moves on.
-    for (std::size_t at = (hole + 1) & mask; tags_[at] != 0; at = (at + 1) & mask) {
-      const std::size_t home = tags_[at] & mask;
+    const std::size_t mask = slots_.size() - 1;
+    // Every slot after the hole, up to the next empty one, whose home is not
+    // strictly between the hole and it moves into the hole, which moves on.
+    for (std::size_t at = (hole + 1) & mask; slots_[at].tag != 0; at = (at + 1) & mask) {
+      const std::size_t home = slots_[at].tag & mask;
       if (((at - home) & mask) < ((at - hole) & mask)) continue;  // Home in (hole, at]: it stays.
-      tags_[hole] = tags_[at];
-      entries_[hole] = std::move(entries_[at]);
+      slots_[hole] = slots_[at];
       hole = at;
     }
-    tags_[hole] = 0;
-    entries_[hole].key = PointKey();  // Empty slots hold the empty key (set() relies on it).
+    slots_[hole] = Slot{};
   }
 
  private:
-  struct Entry {
-    PointKey key;
-    VertexId vertex = VertexId::none();
+  struct Slot {
+    std::uint32_t tag = 0;        // 2^31 + the key's hash's low 31 bits; 0: empty.
+    std::uint32_t reference = 0;  // A vertex handle, or kSpelled | an index into spelled_.
   };
+  struct Spelled {
+    PointKey key;
+    VertexId vertex;
+  };
+  static constexpr std::uint32_t kSpelled = 0x80000000u;
+  static constexpr std::uint32_t kIndexBits = 0x7FFFFFFFu;
+  static bool is_spelled(std::uint32_t reference) { return (reference & kSpelled) != 0; }
 
-  // 0 marks an empty slot; a key's tag is 2^31 + its hash's low 31 bits.
-  static std::uint32_t tag_of(const PointKey& key) {
-    return static_cast<std::uint32_t>(std::hash<std::string_view>{}(key.view()) & 0x7FFFFFFFu) | 0x80000000u;
+  static std::uint32_t tag_of(std::string_view key) {
+    return static_cast<std::uint32_t>(std::hash<std::string_view>{}(key) & 0x7FFFFFFFu) | 0x80000000u;
   }
 
   // The slot holding `key`, or the empty one where it would go. The home
   // slot is the tag's low bits (a table holds fewer than 2^31 slots).
-  std::size_t probe(const PointKey& key, std::uint32_t tag) const {
-    const std::size_t mask = tags_.size() - 1;
+  template <class KeyOf>
+  std::size_t probe(std::string_view key, std::uint32_t tag, const KeyOf& key_of) const {
+    const std::size_t mask = slots_.size() - 1;
     for (std::size_t at = tag & mask;; at = (at + 1) & mask) {
-      if (tags_[at] == 0 || (tags_[at] == tag && entries_[at].key == key)) return at;
+      const Slot& slot = slots_[at];
+      if (slot.tag == 0) return at;
+      if (slot.tag != tag) continue;
+      const std::string_view held = is_spelled(slot.reference) ? spelled_[slot.reference & kIndexBits].key.view()
+                                                               : std::string_view(key_of(VertexId(slot.reference)));
+      if (held == key) return at;
     }
+  }
+
+  // The slot of `key`, made (tagged, counted, its reference for the caller
+  // to write) when the key is new.
+  template <class KeyOf>
+  Slot& slot_for(std::string_view key, const KeyOf& key_of) {
+    if (4 * (size_ + 1) > 3 * slots_.size()) rehash(slots_.empty() ? 16 : 2 * slots_.size());
+    const std::uint32_t tag = tag_of(key);
+    Slot& slot = slots_[probe(key, tag, key_of)];
+    if (slot.tag == 0) {
+      slot = {tag, 0};
+      ++size_;
+    }
+    return slot;
+  }
+
+  void release_spelled(std::uint32_t reference) {
+    const std::uint32_t at = reference & kIndexBits;
+    spelled_[at].key = PointKey();  // Frees a long key's bytes now.
+    free_spelled_.push_back(at);
   }
 
   void rehash(std::size_t slot_count) {
-    std::vector<std::uint32_t> old_tags(slot_count, 0);
-    std::vector<Entry> old_entries(slot_count);
-    old_tags.swap(tags_);
-    old_entries.swap(entries_);
-    const std::size_t mask = tags_.size() - 1;
-    for (std::size_t from = 0; from < old_tags.size(); ++from) {
-      if (old_tags[from] == 0) continue;
-      std::size_t at = old_tags[from] & mask;
-      while (tags_[at] != 0) at = (at + 1) & mask;
-      tags_[at] = old_tags[from];
-      entries_[at] = std::move(old_entries[from]);
+    std::vector<Slot> old(slot_count);
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& slot : old) {
+      if (slot.tag == 0) continue;
+      std::size_t at = slot.tag & mask;
+      while (slots_[at].tag != 0) at = (at + 1) & mask;
+      slots_[at] = slot;
     }
   }
 
-  std::vector<std::uint32_t> tags_;  // A power of two of them, or none.
-  std::vector<Entry> entries_;       // As many, side by side with the tags.
+  std::vector<Slot> slots_;  // A power of two of them, or none.
+  std::vector<Spelled> spelled_;
+  std::vector<std::uint32_t> free_spelled_;  // Entries of spelled_ no slot refers to.
   std::size_t size_ = 0;
 };
 
