@@ -12,6 +12,7 @@
 #include "journal.hpp"
 #include "prefetch.hpp"
 #include "point_buckets.hpp"
+#include "slot_events.hpp"
 #include "tin/triangulation.hpp"
 
 namespace tin {
@@ -31,14 +32,14 @@ TriangleId Triangulation::make_triangle(VertexId a, VertexId b, VertexId c) {
   ++stats_.triangles_created;
   ++changes_in_update_;
   last_triangle_ = t;  // Every primitive ends by making a triangle, so this one is alive after it.
-  if (options_.record_changes) record_made(t);
+  if (options_.record_changes) slot_events_->made(t);
   return t;
 }
 
 void Triangulation::release_triangle(TriangleId t) {
   // A triangle made and killed within the update never existed for a
   // consumer: end_update() sees the slot's first event was its making.
-  if (options_.record_changes && is_finite(t)) record_killed(t);
+  if (options_.record_changes && is_finite(t)) slot_events_->killed(t);
   triangles_[t.value()].vertices[0] = VertexId::none();
   free_triangles_.push_back(t);
   if (watch_slots_) written_slots_.push_back(t);
@@ -50,8 +51,8 @@ void Triangulation::release_triangle(TriangleId t) {
 inline void Triangulation::remake_triangle(TriangleId t, VertexId a, VertexId b, VertexId c) {
   assert(!dag_ && !buckets_);
   if (options_.record_changes) {
-    if (is_finite(t)) record_killed(t);
-    record_made(t);
+    if (is_finite(t)) slot_events_->killed(t);
+    slot_events_->made(t);
   }
   triangles_[t.value()].vertices = {a, b, c};
   if (watch_slots_) written_slots_.push_back(t);

@@ -18,6 +18,7 @@
 #include "frame_predicates.hpp"
 #include "journal.hpp"
 #include "removal_scratch.hpp"
+#include "slot_events.hpp"
 #include "tin/triangulation.hpp"
 
 namespace tin {
@@ -176,7 +177,7 @@ void Triangulation::rewrite_star(VertexId p) {
   // the cells then overwrite those that are reused.
   if (options_.record_changes)
     for (int i = 0; i < k; ++i)
-      if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) record_killed(scratch.fan[i]);
+      if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) slot_events_->killed(scratch.fan[i]);
   for (int i = 0; i < k; ++i) triangles_[scratch.fan[i].value()].vertices[0] = VertexId::none();
 
   // Slots and rotations, swap by swap. rotation[c] is the corner of cell c
@@ -274,7 +275,7 @@ void Triangulation::rewrite_star(VertexId p) {
   stats_.triangles_created += made;
   changes_in_update_ += made;
   if (options_.record_changes)
-    for (const TriangleId slot : slot_of_cell) record_made(slot);
+    for (const TriangleId slot : slot_of_cell) slot_events_->made(slot);
 }
 
 }  // namespace tin

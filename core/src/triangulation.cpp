@@ -10,13 +10,17 @@
 #include "journal.hpp"
 #include "point_buckets.hpp"
 #include "removal_scratch.hpp"
+#include "slot_events.hpp"
 #include "spatial_order.hpp"
 #include "walk_starts.hpp"
 
 namespace tin {
 
 Triangulation::Triangulation(Options options)
-    : options_(options), random_(options.seed), journal_(std::make_unique<Journal>(options.max_versions)) {
+    : options_(options),
+      random_(options.seed),
+      journal_(std::make_unique<Journal>(options.max_versions)),
+      slot_events_(std::make_unique<SlotEvents>()) {
   if (options_.locate == LocateMethod::bucketing) buckets_ = std::make_unique<PointBuckets>();
   if (options_.locate == LocateMethod::walk) walk_starts_ = std::make_unique<WalkStarts>();
   // The root: the frame's triangle, which contains the whole plane.
@@ -176,7 +180,7 @@ VertexId Triangulation::add_vertex_slot(Point2 p, double z) {
 void Triangulation::begin_update(bool new_version, bool keeps_dag_checkpoint) {
   if (dag_ && !keeps_dag_checkpoint) dag_->drop_checkpoint();
   revertible_insertion_ = VertexId::none();
-  slot_events_.clear();
+  slot_events_->clear();
   changes_in_update_ = 0;
   if (new_version) journal_->begin_version();
 }
@@ -186,36 +190,9 @@ void Triangulation::end_update(std::size_t requests, bool new_version) {
   last_update_.removed.clear();
   last_update_.added.clear();
   if (options_.record_changes) {
-    // The events sorted by slot, each slot's in the order they happened
-    // (stable). A slot whose first event is a kill held a finite triangle from
-    // before the update, which died: removed. A slot whose last event is a
-    // making holds a triangle of the update: added, if finite (it may have
-    // been killed since as a frame triangle, which is not recorded). The
-    // lists come out sorted, so that two ways to the same update give the
-    // same lists. An edit's couple of dozen events are sorted by insertion,
-    // cheaper at that size than a library sort's setup.
-    auto slot_of = [](std::uint64_t event) { return event >> 1; };
-    if (slot_events_.size() > 32) {
-      std::stable_sort(slot_events_.begin(), slot_events_.end(),
-                       [&](std::uint64_t a, std::uint64_t b) { return slot_of(a) < slot_of(b); });
-    } else {
-      for (std::size_t i = 1; i < slot_events_.size(); ++i) {
-        const std::uint64_t event = slot_events_[i];
-        std::size_t j = i;
-        for (; j > 0 && slot_of(event) < slot_of(slot_events_[j - 1]); --j) slot_events_[j] = slot_events_[j - 1];
-        slot_events_[j] = event;
-      }
-    }
-    for (std::size_t first = 0; first < slot_events_.size();) {
-      std::size_t last = first;
-      while (last + 1 < slot_events_.size() && slot_of(slot_events_[last + 1]) == slot_of(slot_events_[first])) ++last;
-      const TriangleId slot(static_cast<std::uint32_t>(slot_of(slot_events_[first])));
-      if ((slot_events_[first] & 1) == 0) last_update_.removed.push_back(slot);
-      if ((slot_events_[last] & 1) == 1 && is_finite(slot)) last_update_.added.push_back(slot);
-      first = last + 1;
-    }
+    // Sorted, so that two ways to the same update give the same lists.
+    slot_events_->take(last_update_.removed, last_update_.added, [this](TriangleId t) { return is_finite(t); });
   }
-  slot_events_.clear();
   // Section 4: reorganize when t - t0 > n(t).
   requests_ += requests;
   if (options_.reorganize && dag_ && requests_ - requests_at_reorganization_ > live_vertex_count_) reorganize();

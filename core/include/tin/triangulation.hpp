@@ -156,6 +156,7 @@ class HistoryDag;
 class PointBuckets;
 class Journal;
 class WalkStarts;
+class SlotEvents;
 
 class Triangulation {
  public:
@@ -456,14 +457,8 @@ class Triangulation {
   Statistics stats_;
   UpdateDelta last_update_;
   // Change recording (Options::record_changes): what the current update did
-  // to slots, in order, as (slot << 1) | 1 for a triangle made and
-  // (slot << 1) for a finite triangle killed. end_update() reads each slot's
-  // first and last event from it; a stamp per slot of the update that made its
-  // triangle, which this list replaced, cost a cache miss for each triangle
-  // an edit touched.
-  std::vector<std::uint64_t> slot_events_;
-  void record_made(TriangleId t) { slot_events_.push_back(std::uint64_t{t.value()} << 1 | 1); }
-  void record_killed(TriangleId t) { slot_events_.push_back(std::uint64_t{t.value()} << 1); }
+  // to the slots, which end_update() turns into last_update().
+  std::unique_ptr<SlotEvents> slot_events_;
   std::vector<TriangleId> pending_swap_tests_;   // SwapTest's explicit stack.
   bool watch_slots_ = false;
   std::vector<TriangleId> written_slots_;  // set_slot_watch(): slots whose corners changed.
