@@ -3,6 +3,7 @@
 // fresh build of the same points (the TIN is unique, so they must be equal).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <set>
@@ -32,7 +33,10 @@ std::set<CoordinateTriangle> triangles_of(const Triangulation& tin) {
 
 std::set<CoordinateTriangle> triangles_of(const Triangulation& tin, const MeshMirror& mirror) {
   std::set<CoordinateTriangle> result;
-  for (const auto& t : mirror.cells()) result.insert(canonical({tin.point(t[0]), tin.point(t[1]), tin.point(t[2])}));
+  for (std::size_t c = 0; c < mirror.size(); ++c) {
+    const auto& t = mirror.cell(c);
+    result.insert(canonical({tin.point(t[0]), tin.point(t[1]), tin.point(t[2])}));
+  }
   return result;
 }
 
@@ -355,6 +359,83 @@ TEST(EditableTin, RemoveEachIsRemoveOnEachKeyInABatch) {
     ASSERT_EQ(triangles_of(at_once.triangulation(), mirror_at_once), triangles_of(at_once.triangulation()));
   }
   EXPECT_EQ(at_once.size(), points.size());
+}
+
+// What an adapter keeps of the mirror: a copy written only at the cells
+// take_dirty() lists (and every cell after a rebuild), and a multiset of
+// triangles kept only from take_changes(). Both must stay equal to the mirror
+// and the TIN through edits, batches, undo and restore, on a lattice whose
+// edits kill and make different numbers of triangles.
+TEST(MeshMirror, DirtyCellsAndChangesAreAllAnAdapterNeeds) {
+  EditableTin tin({.locate = LocateMethod::walk, .seed = 5});
+  MeshMirror mirror;
+  mirror.set_recording(true);
+  tin.set_update_observer(&MeshMirror::follow, &mirror);
+  std::mt19937_64 random(21);
+  std::vector<KeyedPoint> start;
+  for (int i = 0; i < 60; ++i) start.push_back({"s" + std::to_string(i), lattice_point(random), 0.0, 0});
+  tin.load(start);
+  std::vector<std::array<VertexId, 3>> copy;
+  std::multiset<std::array<VertexId, 3>> kept;
+  auto sorted = [](std::array<VertexId, 3> t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  auto follow = [&] {
+    const MeshMirror::Dirty dirty = mirror.take_dirty();
+    copy.resize(mirror.size());
+    if (dirty.everything) {
+      kept.clear();
+      for (std::size_t c = 0; c < mirror.size(); ++c) copy[c] = mirror.cell(c), kept.insert(sorted(mirror.cell(c)));
+      mirror.take_changes();
+    }
+    for (std::uint32_t c : dirty.cells)
+      if (c < copy.size()) copy[c] = mirror.cell(c);
+    // A triangle made and destroyed again since the last take is in both
+    // lists: kept + added - removed, counted.
+    const MeshMirror::Changes changes = mirror.take_changes();
+    std::map<std::array<VertexId, 3>, int> count;
+    for (const auto& t : kept) ++count[t];
+    for (const auto& t : changes.added) ++count[sorted(t)];
+    for (const auto& t : changes.removed) --count[sorted(t)];
+    kept.clear();
+    for (const auto& [t, c] : count) {
+      ASSERT_GE(c, 0);
+      ASSERT_LE(c, 1);
+      if (c == 1) kept.insert(t);
+    }
+    std::multiset<std::array<VertexId, 3>> now;
+    for (const auto& t : tin.triangulation().finite_triangles()) now.insert(sorted(t));
+    ASSERT_EQ(kept, now);
+    for (std::size_t c = 0; c < mirror.size(); ++c) ASSERT_EQ(copy[c], mirror.cell(c)) << "cell " << c;
+    ASSERT_EQ(triangles_of(tin.triangulation(), mirror), triangles_of(tin.triangulation()));
+  };
+  follow();
+  std::vector<PointKey> keys;
+  for (const KeyedPoint& p : start) keys.push_back(p.key);
+  for (int step = 0; step < 400; ++step) {
+    const int what = static_cast<int>(random() % 6);
+    if (what == 0 || what == 1) {
+      const PointKey key = "a" + std::to_string(step);
+      if (tin.add({key, lattice_point(random), 0.0, 0})) keys.push_back(key);
+    } else if (what == 2) {
+      tin.remove(keys[random() % keys.size()]);
+    } else if (what == 3) {
+      tin.begin_batch();
+      for (int k = 0; k < 5; ++k) tin.remove(keys[random() % keys.size()]);
+      for (int k = 0; k < 3; ++k) {
+        const PointKey key = "b" + std::to_string(step) + "_" + std::to_string(k);
+        if (tin.add({key, lattice_point(random), 0.0, 0})) keys.push_back(key);
+      }
+      tin.end_batch();
+    } else if (what == 4) {
+      tin.undo(1 + random() % 3);
+    } else {
+      tin.restore(tin.oldest_version() + random() % (tin.newest_version() - tin.oldest_version() + 1));
+    }
+    follow();
+    if (::testing::Test::HasFatalFailure()) return;
+  }
 }
 
 TEST(PointSetSync, ReplacedPointSetsGiveWhatAFreshBuildGives) {

@@ -1,11 +1,14 @@
 #include "tin_editing/mesh_mirror.hpp"
 
+#include <algorithm>
+#include <functional>
+
 namespace tin::editing {
 
 void MeshMirror::clear() {
   cells_.clear();
-  slot_of_cell_.clear();
   cell_of_slot_.clear();
+  vacant_.clear();
   dirty_.cells.clear();
   dirty_.everything = true;
   changes_ = Changes{};
@@ -15,50 +18,69 @@ void MeshMirror::rebuild(const Triangulation& tin) {
   clear();
   cell_of_slot_.assign(tin.triangle_slot_count(), kNoCell);
   cells_.reserve(tin.finite_triangle_count());
-  slot_of_cell_.reserve(tin.finite_triangle_count());
   for (std::uint32_t s = 0; s < tin.triangle_slot_count(); ++s)
-    if (tin.is_finite(TriangleId(s))) add_slot(tin, s);
+    if (tin.is_finite(TriangleId(s))) append(tin, s);
   dirty_.cells.clear();
   dirty_.everything = true;
   changes_ = Changes{};
 }
 
-void MeshMirror::remove_slot(std::uint32_t slot) {
+// The slot's triangle leaves the list; its cell waits in vacant_.
+void MeshMirror::vacate_slot(std::uint32_t slot) {
   if (slot >= cell_of_slot_.size() || cell_of_slot_[slot] == kNoCell) return;  // Not a finite triangle we hold.
   const std::uint32_t cell = cell_of_slot_[slot];
+  if (recording_) changes_.removed.push_back(cells_[cell].corners);
+  cell_of_slot_[slot] = kNoCell;
+  vacant_.push_back(cell);
+}
+
+void MeshMirror::fill(std::uint32_t cell, const Triangulation& tin, std::uint32_t slot) {
+  const TriangleId t(slot);
+  cells_[cell] = {{tin.vertex(t, 0), tin.vertex(t, 1), tin.vertex(t, 2)}, slot};
+  cell_of_slot_[slot] = cell;
+  if (!dirty_.everything) dirty_.cells.push_back(cell);
+  if (recording_) changes_.added.push_back(cells_[cell].corners);
+}
+
+void MeshMirror::append(const Triangulation& tin, std::uint32_t slot) {
+  if (cell_of_slot_.size() <= slot) cell_of_slot_.resize(tin.triangle_slot_count(), kNoCell);
+  cells_.emplace_back();
+  fill(static_cast<std::uint32_t>(cells_.size() - 1), tin, slot);
+}
+
+// A vacant cell takes the last cell's triangle, and the list shrinks by one.
+// The vacant cells are taken from the highest down, so the last cell is
+// never a vacant one, unless it is this one.
+void MeshMirror::pop_into(std::uint32_t cell) {
   const std::uint32_t last = static_cast<std::uint32_t>(cells_.size() - 1);
-  if (recording_) changes_.removed.push_back(cells_[cell]);
   if (cell != last) {
     cells_[cell] = cells_[last];
-    slot_of_cell_[cell] = slot_of_cell_[last];
-    cell_of_slot_[slot_of_cell_[cell]] = cell;
+    cell_of_slot_[cells_[cell].slot] = cell;
     if (!dirty_.everything) dirty_.cells.push_back(cell);
   }
   cells_.pop_back();
-  slot_of_cell_.pop_back();
-  cell_of_slot_[slot] = kNoCell;
-}
-
-void MeshMirror::add_slot(const Triangulation& tin, std::uint32_t slot) {
-  if (cell_of_slot_.size() <= slot) cell_of_slot_.resize(tin.triangle_slot_count(), kNoCell);
-  const TriangleId t(slot);
-  cell_of_slot_[slot] = static_cast<std::uint32_t>(cells_.size());
-  if (!dirty_.everything) dirty_.cells.push_back(static_cast<std::uint32_t>(cells_.size()));
-  cells_.push_back({tin.vertex(t, 0), tin.vertex(t, 1), tin.vertex(t, 2)});
-  slot_of_cell_.push_back(slot);
-  if (recording_) changes_.added.push_back(cells_.back());
 }
 
 void MeshMirror::apply(const Triangulation& tin) {
   const UpdateDelta& delta = tin.last_update();
-  for (TriangleId t : delta.removed) remove_slot(t.value());
+  vacant_.clear();
+  for (TriangleId t : delta.removed) vacate_slot(t.value());
   for (TriangleId t : delta.added) {
     // A slot may be reported as added while its old triangle was never ours
     // (a frame triangle reused), or after its removal above: both mean "holds
     // a new finite triangle now".
-    if (t.value() < cell_of_slot_.size() && cell_of_slot_[t.value()] != kNoCell) remove_slot(t.value());
-    add_slot(tin, t.value());
+    vacate_slot(t.value());
+    if (cell_of_slot_.size() <= t.value()) cell_of_slot_.resize(tin.triangle_slot_count(), kNoCell);
+    if (vacant_.empty()) {
+      append(tin, t.value());
+    } else {
+      fill(vacant_.back(), tin, t.value());
+      vacant_.pop_back();
+    }
   }
+  std::sort(vacant_.begin(), vacant_.end(), std::greater<>());
+  for (const std::uint32_t cell : vacant_) pop_into(cell);
+  vacant_.clear();
 }
 
 MeshMirror::Dirty MeshMirror::take_dirty() {

@@ -4,14 +4,17 @@
 // The core names triangles by slots, which include dead slots and the
 // triangles of the symbolic frame; a mesh for VTK, a GeoPackage layer or a
 // file wants cells 0..n-1 and nothing else. The mirror keeps a slot <-> cell
-// map: a dead triangle's cell takes the last cell (swap and pop), a new
-// triangle is appended, and the cells whose content changed are listed so
-// that an adapter rewrites only those (a VTK cell array, say).
+// map. An update's new triangles first take the cells of the triangles it
+// killed; only the cells left over take the last cells (swap and pop), and
+// only the new triangles left over are appended. The cells whose content
+// changed are listed so that an adapter rewrites only those (a VTK cell
+// array, say). (Swap and pop for every dead triangle wrote three places at
+// random for each, a dozen per edit; an edit kills and makes about as many
+// triangles as each other, so reusing their cells leaves two or three moves.)
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "tin/triangulation.hpp"
@@ -35,8 +38,7 @@ class MeshMirror {
 
   std::size_t size() const { return cells_.size(); }
   // Cell c: the triangle's vertices, counter-clockwise.
-  const std::array<VertexId, 3>& cell(std::size_t c) const { return cells_[c]; }
-  std::span<const std::array<VertexId, 3>> cells() const { return cells_; }
+  const std::array<VertexId, 3>& cell(std::size_t c) const { return cells_[c].corners; }
 
   // The cells written since the last take_dirty() (new or moved content;
   // possibly >= size() when the list shrank afterwards: skip those), and
@@ -62,12 +64,20 @@ class MeshMirror {
 
  private:
   static constexpr std::uint32_t kNoCell = 0xFFFFFFFFu;
-  void remove_slot(std::uint32_t slot);
-  void add_slot(const Triangulation& tin, std::uint32_t slot);
+  // A cell: its triangle's corners and its slot side by side, so that
+  // writing a cell touches one line.
+  struct Cell {
+    std::array<VertexId, 3> corners;
+    std::uint32_t slot;
+  };
+  void vacate_slot(std::uint32_t slot);
+  void fill(std::uint32_t cell, const Triangulation& tin, std::uint32_t slot);
+  void append(const Triangulation& tin, std::uint32_t slot);
+  void pop_into(std::uint32_t cell);
 
-  std::vector<std::array<VertexId, 3>> cells_;
-  std::vector<std::uint32_t> slot_of_cell_;
+  std::vector<Cell> cells_;
   std::vector<std::uint32_t> cell_of_slot_;
+  std::vector<std::uint32_t> vacant_;  // apply(): the cells of the update's dead triangles, not yet refilled.
   Dirty dirty_;
   bool recording_ = false;
   Changes changes_;
