@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <utility>
 
 namespace tin::editing {
 
@@ -63,8 +64,23 @@ void MeshMirror::pop_into(std::uint32_t cell) {
 
 void MeshMirror::apply(const Triangulation& tin) {
   const UpdateDelta& delta = tin.last_update();
+  // On a large mesh every map entry and cell an edit touches is a cache
+  // miss, and each step below needs the one before it (a slot's cell, then
+  // that cell). So each step's lines are fetched for the whole update first,
+  // and the misses of a step overlap instead of following one another.
+  auto fetch_slot = [&](TriangleId t) {
+    if (t.value() < cell_of_slot_.size()) __builtin_prefetch(&cell_of_slot_[t.value()]);
+  };
+  for (TriangleId t : delta.removed) fetch_slot(t);
+  for (TriangleId t : delta.added) fetch_slot(t);
   vacant_.clear();
   for (TriangleId t : delta.removed) vacate_slot(t.value());
+  for (const std::uint32_t cell : vacant_) __builtin_prefetch(&cells_[cell], 1);
+  if (vacant_.size() > delta.added.size()) {
+    // The last cells that will move into vacant ones: their slots' entries.
+    const std::size_t moving = std::min(vacant_.size() - delta.added.size(), cells_.size());
+    for (std::size_t i = 1; i <= moving; ++i) __builtin_prefetch(&cell_of_slot_[cells_[cells_.size() - i].slot], 1);
+  }
   for (TriangleId t : delta.added) {
     // A slot may be reported as added while its old triangle was never ours
     // (a frame triangle reused), or after its removal above: both mean "holds
@@ -78,7 +94,13 @@ void MeshMirror::apply(const Triangulation& tin) {
       vacant_.pop_back();
     }
   }
-  std::sort(vacant_.begin(), vacant_.end(), std::greater<>());
+  // Highest first (pop_into relies on it). An edit leaves two or three.
+  if (vacant_.size() > 16) {
+    std::sort(vacant_.begin(), vacant_.end(), std::greater<>());
+  } else {
+    for (std::size_t i = 1; i < vacant_.size(); ++i)
+      for (std::size_t j = i; j > 0 && vacant_[j - 1] < vacant_[j]; --j) std::swap(vacant_[j - 1], vacant_[j]);
+  }
   for (const std::uint32_t cell : vacant_) pop_into(cell);
   vacant_.clear();
 }
