@@ -125,7 +125,7 @@ class SlotEvents {
   // those below it, in comparisons without branches. (An insertion sort's
   // branch mispredicted at every slot, and was a twentieth of an edit.)
   static void sort_short(std::vector<TriangleId>& slots) {
-    std::array<std::uint32_t, kMaxTouched> values;
+    std::array<std::uint32_t, kMaxTouched> values{};  // Zeroed: GCC cannot see that only the first n are read.
     const std::size_t n = slots.size();
     for (std::size_t i = 0; i < n; ++i) values[i] = slots[i].value();
     for (std::size_t i = 0; i < n; ++i) {
