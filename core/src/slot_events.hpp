@@ -12,7 +12,7 @@
 // batch, a restore of many versions) spills into a plain list of events,
 // sorted by slot at the end. (A stamp per slot of the update that made its
 // triangle cost a cache miss for every triangle an edit touched; sorting
-// every event of an edit cost a tenth of the edit.)
+// every event of an edit by insertion cost a twentieth of the edit.)
 #pragma once
 
 #include <algorithm>
