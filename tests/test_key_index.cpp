@@ -1,8 +1,9 @@
 // EditableTin's key index (editing/include/tin_editing/key_index.hpp)
-// against std::unordered_map: keys short and long (past a point key's 30
-// inline bytes), held by their vertex or spelled out, keys whose hashes
-// share a home slot, erasures in every position of a run of colliding keys,
-// a key moving between its vertex and its spelling, and growth from empty.
+// against std::unordered_map: keys short (held whole in a slot) and long
+// (past a point key's 30 inline bytes), held by their vertex or spelled
+// out, keys whose hashes share a home slot or all 31 bits a slot keeps,
+// erasures in every position of a run of colliding keys, a key moving
+// between its vertex and its spelling, and growth from empty.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -119,38 +120,102 @@ TEST(KeyIndex, ErasesInsideRunsOfCollidingKeys) {
   }
 }
 
-// Two different keys with the same 31 hash bits a slot keeps (found by a
-// birthday search): the keys themselves, a vertex's or spelled, must still
-// tell them apart, and the index asks for a vertex's key only when the tags
-// agree.
-TEST(KeyIndex, KeysWithTheSameHashBitsStayApart) {
+// Two different keys with the same 31 hash bits (found by a birthday
+// search), short ones (held whole in their slots) and long ones: the keys
+// themselves, in the slot, a vertex's or spelled, must still tell them
+// apart, and the index asks for a vertex's key only for a long key whose
+// tag agrees.
+std::pair<std::string, std::string> keys_with_the_same_tag(const std::function<std::string(std::size_t)>& key_of_number) {
   std::vector<std::pair<std::uint32_t, std::size_t>> tagged;
   for (std::size_t n = 0; n < (1 << 18); ++n)
-    tagged.push_back({static_cast<std::uint32_t>(std::hash<std::string_view>{}(std::to_string(n)) & 0x7FFFFFFFu), n});
+    tagged.push_back({static_cast<std::uint32_t>(std::hash<std::string_view>{}(key_of_number(n)) & 0x7FFFFFFFu), n});
   std::sort(tagged.begin(), tagged.end());
   std::size_t pair = 0;
   while (pair + 1 < tagged.size() && tagged[pair].first != tagged[pair + 1].first) ++pair;
-  ASSERT_LT(pair + 1, tagged.size()) << "no two keys share their hash bits";
-  const std::size_t a = tagged[pair].second, b = tagged[pair + 1].second;
-  const std::string key_a = std::to_string(a), key_b = std::to_string(b);
-  for (const bool spell_a : {false, true}) {
-    KeyIndex index;
-    Names names;
-    if (spell_a)
-      index.set_spelled(key_a, vertex_named(a, false), names);
-    else
-      index.set_named(key_a, vertex_named(a, false), names);
-    names.asked = 0;
-    EXPECT_EQ(index.find(key_b, names), std::nullopt);
-    EXPECT_EQ(names.asked, spell_a ? 0u : 1u);  // The tags agree: a's key is read to tell b from it.
-    index.set_named(key_b, vertex_named(b, false), names);
-    EXPECT_EQ(index.size(), 2u);
-    EXPECT_EQ(index.find(key_a, names), vertex_named(a, false));
-    EXPECT_EQ(index.find(key_b, names), vertex_named(b, false));
-    index.erase(key_a, names);
-    EXPECT_EQ(index.find(key_a, names), std::nullopt);
-    EXPECT_EQ(index.find(key_b, names), vertex_named(b, false));
+  if (pair + 1 == tagged.size()) return {};
+  return {key_of_number(tagged[pair].second), key_of_number(tagged[pair + 1].second)};
+}
+
+TEST(KeyIndex, KeysWithTheSameHashBitsStayApart) {
+  for (const bool long_keys : {false, true}) {
+    const auto [key_a, key_b] =
+        keys_with_the_same_tag([&](std::size_t n) { return long_keys ? long_key(n) : std::to_string(n); });
+    ASSERT_FALSE(key_a.empty()) << "no two keys share their hash bits";
+    ASSERT_EQ(key_a.size() <= 7, !long_keys);
+    // Vertices whose keys (Names) are key_a and key_b.
+    auto vertex_of_key = [&](const std::string& key) {
+      const std::size_t n = std::stoul(long_keys ? key.substr(30) : key);
+      return vertex_named(n, long_keys);
+    };
+    const VertexId a = vertex_of_key(key_a), b = vertex_of_key(key_b);
+    for (const bool spell_a : {false, true}) {
+      SCOPED_TRACE(std::string(long_keys ? "long keys" : "short keys") + (spell_a ? ", a spelled" : ""));
+      KeyIndex index;
+      Names names;
+      if (spell_a)
+        index.set_spelled(key_a, a, names);
+      else
+        index.set_named(key_a, a, names);
+      names.asked = 0;
+      EXPECT_EQ(index.find(key_b, names), std::nullopt);
+      // The tags agree: a's key is read to tell b from it, unless it is in the slot or spelled.
+      EXPECT_EQ(names.asked, long_keys && !spell_a ? 1u : 0u);
+      index.set_named(key_b, b, names);
+      EXPECT_EQ(index.size(), 2u);
+      names.asked = 0;
+      EXPECT_EQ(index.find(key_a, names), a);
+      EXPECT_EQ(index.find(key_b, names), b);
+      if (!long_keys) {
+        EXPECT_EQ(names.asked, 0u);
+      }
+      index.erase(key_a, names);
+      EXPECT_EQ(index.find(key_a, names), std::nullopt);
+      EXPECT_EQ(index.find(key_b, names), b);
+    }
   }
+}
+
+// Keys of 0 to 7 bytes are held whole in the slot, 8 and more are not: keys
+// that differ only in length, or in a zero byte, or that agree on their
+// first 7 bytes, stay apart, and only the long ones ask for a vertex's key.
+TEST(KeyIndex, ShortKeysAreComparedInTheirSlots) {
+  const std::vector<std::string> keys = {"",
+                                         std::string(1, '\0'),
+                                         std::string(2, '\0'),
+                                         "a",
+                                         std::string("a\0", 2),
+                                         "ab",
+                                         "abcdefg",
+                                         "abcdefgh",
+                                         "abcdefgi",
+                                         "abcdefghi",
+                                         std::string(7, '\xff'),
+                                         std::string(8, '\xff')};
+  // Vertex k is named keys[k].
+  struct Listed {
+    const std::vector<std::string>* keys;
+    mutable std::size_t asked = 0;
+    std::string_view operator()(VertexId v) const {
+      ++asked;
+      return (*keys)[v.value()];
+    }
+  } listed{&keys};
+  KeyIndex index;
+  for (std::uint32_t k = 0; k < keys.size(); ++k) index.set_named(keys[k], VertexId(k), listed);
+  ASSERT_EQ(index.size(), keys.size());
+  for (std::uint32_t k = 0; k < keys.size(); ++k) {
+    listed.asked = 0;
+    EXPECT_EQ(index.find(keys[k], listed), VertexId(k)) << k;
+    if (keys[k].size() <= 7) {
+      EXPECT_EQ(listed.asked, 0u) << k;
+    }
+  }
+  const std::vector<std::string> absent = {"b", "abcdef", "abcdefgj", std::string(3, '\0'), std::string("a\0\0", 3)};
+  for (const std::string& key : absent)
+    EXPECT_EQ(index.find(key, listed), std::nullopt) << key.size();
+  for (std::uint32_t k = 0; k < keys.size(); k += 2) index.erase(keys[k], listed);
+  for (std::uint32_t k = 0; k < keys.size(); ++k)
+    EXPECT_EQ(index.find(keys[k], listed), k % 2 == 0 ? std::nullopt : std::optional<VertexId>(VertexId(k))) << k;
 }
 
 // A key goes from its vertex to its spelling and back (a point hidden, then

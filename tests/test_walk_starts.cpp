@@ -1,9 +1,11 @@
 // Online insertion with LocateMethod::walk starts each walk from a vertex of a
 // grid cell near the point (core/src/walk_starts.hpp): the same TIN as the
 // history DAG builds, on spread, gridded, collinear and far-away points, with
-// removals and undo in between, and walks of a few steps instead of O(sqrt n).
+// removals and undo in between, and walks of a few steps instead of O(sqrt n);
+// and the hint that starts loading an insertion's walk changes nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "triangulation_fixtures.hpp"
@@ -28,6 +30,12 @@ TEST(WalkStarts, OnlineInsertionGivesTheDagsTriangles) {
     std::mt19937_64 random(k);
     std::vector<VertexId> live;
     for (const Point2& p : sets[k]) {
+      // The editor's hint before each insertion (and for points nowhere
+      // near, or not points at all) changes nothing.
+      const std::uint64_t version = walk.version();
+      for (const Point2& q : {p, Point2{NAN, 0.0}, Point2{INFINITY, -INFINITY}, Point2{-1e300, 1e300}})
+        walk.prefetch_insertion(q), dag.prefetch_insertion(q);
+      ASSERT_EQ(walk.version(), version);
       const InsertResult a = walk.insert(p), b = dag.insert(p);
       ASSERT_EQ(a.vertex, b.vertex);
       ASSERT_EQ(a.inserted, b.inserted);

@@ -89,6 +89,14 @@ TriangleId Triangulation::walk_start(const Point2& p) const {
   return start;
 }
 
+void Triangulation::prefetch_insertion(Point2 p) const {
+  // The walk's first links: the grid cell of p, then the link of the vertex
+  // it names, where walk_start() goes next.
+  if (!walk_starts_ || walk_starts_->empty() || !std::isfinite(p.x) || !std::isfinite(p.y)) return;
+  const VertexId v = walk_starts_->vertex(walk_starts_->cell_of(p));
+  if (v.value() < vertex_triangle_.size()) detail::prefetch(&vertex_triangle_[v.value()]);
+}
+
 void Triangulation::rebuild_walk_starts() {
   Point2 low{INFINITY, INFINITY}, high{-INFINITY, -INFINITY};
   for (std::uint32_t v = 0; v < vertex_triangle_.size(); ++v)

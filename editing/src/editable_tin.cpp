@@ -162,6 +162,7 @@ VertexId EditableTin::insert_point(const KeyedPoint& point, EditResult& result) 
 
 EditResult EditableTin::add(const KeyedPoint& point) {
   EditResult result;
+  tin_.prefetch_insertion(point.xy);  // Its first misses overlap the key's look-up.
   if (!vertex_of(point.key).is_none()) {
     result.status = EditStatus::key_exists;
     result.vertex = vertex_of(point.key);
@@ -213,6 +214,7 @@ std::size_t EditableTin::remove_each(std::span<const PointKey> keys) {
 
 EditResult EditableTin::move(const KeyedPoint& point) {
   EditResult result;
+  tin_.prefetch_insertion(point.xy);  // Its first misses overlap the key's look-up.
   const VertexId old = vertex_of(point.key);
   if (old.is_none()) {
     result.status = EditStatus::unknown_key;

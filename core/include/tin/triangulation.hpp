@@ -213,6 +213,13 @@ class Triangulation {
   std::size_t remove_each(std::span<const VertexId> victims,
                           const std::function<void(std::size_t index)>& removed = {});
 
+  // A hint for a caller that knows where its next insertion goes a few
+  // loads before it can make it (an editor looking up the new point's key):
+  // it starts loading what inserting at p reads first, so that those cache
+  // misses overlap the caller's own. It changes nothing; any point is
+  // allowed.
+  void prefetch_insertion(Point2 p) const;
+
   // --- Versions --------------------------------------------------------------
   // Every update that changes the TIN (an insertion, a removal, a batch) makes
   // a new version. restore() returns to any kept version by replaying the

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <optional>
 #include <string_view>
@@ -17,23 +18,28 @@ namespace tin::editing {
 
 // Open addressing with linear probing, at most three quarters full, erased
 // by shifting the following slots back (no tombstones, so a long editing
-// session's churn never slows the probes). A slot is 8 bytes: 31 bits of its
-// key's hash (a tag; 0 marks an empty slot) and a reference.
+// session's churn never slows the probes). A slot is 16 bytes: 31 bits of
+// its key's hash (a tag; 0 marks an empty slot), a reference, and the key
+// itself when it has at most 7 bytes (most survey point numbers, VTK ids).
 //
 // The reference is, nearly always, the key's vertex itself: the owner keeps
-// each vertex's key (EditableTin names every vertex it inserts), and a probe
-// whose tag agrees compares the key with the vertex's own, through the
-// `key_of` the owner passes in. So the index holds no copy of the keys: a
-// key that is there costs its slot and its vertex's key, a new key its slots
-// alone. (Slots of 40 bytes holding the key, beside 4-byte tags, cost 115
-// bytes a key at 10^5 keys, the add a cache miss to write its key, and the
-// erase the moves of whole keys.) A key whose vertex cannot spell it (a key hidden as naming no
+// each vertex's key (EditableTin names every vertex it inserts). A probe
+// whose tag agrees compares a short key with the one in the slot, and a
+// longer key (a coordinate key has 16 bytes) with the vertex's own, through
+// the `key_of` the owner passes in. So the index holds no copy of a long
+// key, and a look-up of a short one reads nothing but its slots: the
+// vertex's own key lies in an array by handle, which a long session makes
+// larger than the cache, and comparing with it cost a cache miss a removal.
+// (Slots of 8 bytes without the short key cost 21 bytes a key at 10^5 keys
+// against 42 now; slots of 40 bytes holding every key, beside 4-byte tags,
+// 115.) A key whose vertex cannot spell it (a key hidden as naming no
 // point, over an adopted TIN's directory; a vertex of the directory's) is
 // kept spelled out in a side list, and its slot refers to that entry instead.
 //
 // `key_of(VertexId) -> std::string_view` gives the key of a vertex set by
-// set_named(); it is called only for those, and must keep answering the same
-// for as long as the index holds the vertex.
+// set_named(); it is called only for those, and only for keys of 8 bytes
+// or more, and must keep answering the same for as long as the index holds
+// the vertex.
 class KeyIndex {
  public:
   std::size_t size() const { return size_; }
@@ -55,7 +61,7 @@ class KeyIndex {
   template <class KeyOf>
   std::optional<VertexId> find(std::string_view key, const KeyOf& key_of) const {
     if (slots_.empty()) return std::nullopt;
-    const Slot& slot = slots_[probe(key, tag_of(key), key_of)];
+    const Slot& slot = slots_[probe(key, key_of)];
     if (slot.tag == 0) return std::nullopt;
     return is_spelled(slot.reference) ? spelled_[slot.reference & kIndexBits].vertex : VertexId(slot.reference);
   }
@@ -94,7 +100,7 @@ class KeyIndex {
   template <class KeyOf>
   void erase(std::string_view key, const KeyOf& key_of) {
     if (slots_.empty()) return;
-    std::size_t hole = probe(key, tag_of(key), key_of);
+    std::size_t hole = probe(key, key_of);
     if (slots_[hole].tag == 0) return;
     if (is_spelled(slots_[hole].reference)) release_spelled(slots_[hole].reference);
     --size_;
@@ -114,6 +120,7 @@ class KeyIndex {
   struct Slot {
     std::uint32_t tag = 0;        // 2^31 + the key's hash's low 31 bits; 0: empty.
     std::uint32_t reference = 0;  // A vertex handle, or kSpelled | an index into spelled_.
+    std::uint64_t short_key = 0;  // short_key_of(the key): its bytes, or 0 for a key of 8 or more.
   };
   struct Spelled {
     PointKey key;
@@ -123,6 +130,20 @@ class KeyIndex {
   static constexpr std::uint32_t kIndexBits = 0x7FFFFFFFu;
   static bool is_spelled(std::uint32_t reference) { return (reference & kSpelled) != 0; }
 
+  // A key of at most 7 bytes as one word: the bytes, then the length plus
+  // one in the last byte, so that no two such keys (nor the empty one) have
+  // the same word and none has 0, which every longer key has.
+  static constexpr std::size_t kShortKey = 7;
+  static std::uint64_t short_key_of(std::string_view key) {
+    if (key.size() > kShortKey) return 0;
+    unsigned char bytes[8] = {};
+    std::memcpy(bytes, key.data(), key.size());
+    bytes[7] = static_cast<unsigned char>(key.size() + 1);
+    std::uint64_t word;
+    std::memcpy(&word, bytes, sizeof word);
+    return word;
+  }
+
   static std::uint32_t tag_of(std::string_view key) {
     return static_cast<std::uint32_t>(std::hash<std::string_view>{}(key) & 0x7FFFFFFFu) | 0x80000000u;
   }
@@ -130,16 +151,21 @@ class KeyIndex {
   // The slot holding `key`, or the empty one where it would go. The home
   // slot is the tag's low bits (a table holds fewer than 2^31 slots).
   template <class KeyOf>
-  std::size_t probe(std::string_view key, std::uint32_t tag, const KeyOf& key_of) const {
+  std::size_t probe(std::string_view key, std::uint32_t tag, std::uint64_t short_key, const KeyOf& key_of) const {
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t at = tag & mask;; at = (at + 1) & mask) {
       const Slot& slot = slots_[at];
       if (slot.tag == 0) return at;
-      if (slot.tag != tag) continue;
+      if (slot.tag != tag || slot.short_key != short_key) continue;
+      if (short_key != 0) return at;  // The whole key is in the slot.
       const std::string_view held = is_spelled(slot.reference) ? spelled_[slot.reference & kIndexBits].key.view()
                                                                : std::string_view(key_of(VertexId(slot.reference)));
       if (held == key) return at;
     }
+  }
+  template <class KeyOf>
+  std::size_t probe(std::string_view key, const KeyOf& key_of) const {
+    return probe(key, tag_of(key), short_key_of(key), key_of);
   }
 
   // The slot of `key`, made (tagged, counted, its reference for the caller
@@ -148,9 +174,10 @@ class KeyIndex {
   Slot& slot_for(std::string_view key, const KeyOf& key_of) {
     if (4 * (size_ + 1) > 3 * slots_.size()) rehash(slots_.empty() ? 16 : 2 * slots_.size());
     const std::uint32_t tag = tag_of(key);
-    Slot& slot = slots_[probe(key, tag, key_of)];
+    const std::uint64_t short_key = short_key_of(key);
+    Slot& slot = slots_[probe(key, tag, short_key, key_of)];
     if (slot.tag == 0) {
-      slot = {tag, 0};
+      slot = {tag, 0, short_key};
       ++size_;
     }
     return slot;
