@@ -27,6 +27,16 @@ Options options_for(LocateMethod method, RemovalMethod removal) {
 
 using testing::live_vertices;
 
+// The finite triangles slot by slot, to check last_update() against.
+std::map<std::uint32_t, testing::Triple> triangles_by_slot(const Triangulation& t) {
+  std::map<std::uint32_t, testing::Triple> by_slot;
+  for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s)
+    if (t.is_finite(TriangleId(s)))
+      by_slot[s] = testing::canonical(t.vertex(TriangleId(s), 0).value(), t.vertex(TriangleId(s), 1).value(),
+                                      t.vertex(TriangleId(s), 2).value());
+  return by_slot;
+}
+
 // Runs the same random updates on both triangulations and compares them after each.
 void expect_same_as_paper(const std::vector<Point2>& points, LocateMethod method, std::uint64_t seed,
                           std::uint64_t* ear_removals, bool revert_dag = true) {
@@ -91,16 +101,14 @@ void expect_same_as_paper(const std::vector<Point2>& points, LocateMethod method
   for (const auto& tri : ears.finite_triangles())
     ours.insert(testing::canonical(index_of[tri[0].value()], index_of[tri[1].value()], index_of[tri[2].value()]));
   EXPECT_EQ(ours, testing::triangle_set(dag));
-}
-
-// The finite triangles slot by slot, to check last_update() against.
-std::map<std::uint32_t, testing::Triple> triangles_by_slot(const Triangulation& t) {
-  std::map<std::uint32_t, testing::Triple> by_slot;
-  for (std::uint32_t s = 0; s < t.triangle_slot_count(); ++s)
-    if (t.is_finite(TriangleId(s)))
-      by_slot[s] = testing::canonical(t.vertex(TriangleId(s), 0).value(), t.vertex(TriangleId(s), 1).value(),
-                                      t.vertex(TriangleId(s), 2).value());
-  return by_slot;
+  // The removals left both generators alike (each way draws the same from
+  // the triangulation's, or, with the walk, nothing), so a later batch is
+  // inserted in the same random order: the same triangles in the same slots.
+  const std::vector<Point2> later = testing::uniform_points(60, seed + 1000);
+  ears.insert_batch(later, {}, InsertionOrder::random);
+  paper.insert_batch(later, {}, InsertionOrder::random);
+  EXPECT_EQ(triangles_by_slot(ears), triangles_by_slot(paper));
+  EXPECT_EQ(ears.statistics().edge_swaps, paper.statistics().edge_swaps);
 }
 
 // last_update() names exactly the finite triangles that died (their slots as

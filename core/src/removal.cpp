@@ -332,7 +332,7 @@ TriangleId Triangulation::slot_of_triangle(const std::array<VertexId, 3>& corner
 }
 
 void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
-  if (!removal_scratch_) removal_scratch_ = std::make_unique<RemovalScratch>();
+  if (!removal_scratch_) removal_scratch_ = std::make_unique<RemovalScratch>(options_.seed);
   RemovalScratch& scratch = *removal_scratch_;
   // Gamma and the star triangles, counter-clockwise around p.
   gather_star(p);
@@ -342,12 +342,19 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
     return;
   }
   // The random order in which the paper's way inserts Gamma's finite
-  // vertices. It is drawn whichever way D_Gamma is found, so that the
-  // generator's later draws (batch orders) do not depend on that choice.
+  // vertices. With the paper's location structures (the DAG, the buckets)
+  // it is drawn from the triangulation's generator whichever way D_Gamma is
+  // found, as it always was, so that the generator's later draws (the
+  // reorganizations' and batches' orders, and with them `tin experiments`)
+  // do not depend on that choice. With the walk it is drawn only when the
+  // paper's way runs, from the scratch's own generator, so that neither
+  // way moves the triangulation's: a shuffle of every star cost a twentieth
+  // of a removal, for an order that the ears never use.
+  const bool shuffle_always = options_.locate != LocateMethod::walk;
   scratch.finite.clear();
   for (VertexId q : gamma)
     if (!is_frame(q)) scratch.finite.push_back(q);
-  std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
+  if (shuffle_always) std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
 
   // Any exact way to D_Gamma serves: it is unique under the perturbation,
   // and so is UnSwap's order along it, so the swaps, and with them the DAG's
@@ -362,6 +369,7 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   } else if (by_ears && gamma.size() <= static_cast<std::size_t>(kMaxEarDegree) && frames <= 1 && star_delaunay_by_ears(p)) {
     ++stats_.ear_removals;
   } else {
+    if (!shuffle_always) std::shuffle(scratch.finite.begin(), scratch.finite.end(), scratch.star_order);
     star_delaunay_by_insertion();
   }
   plan_unswap(p);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,8 @@ namespace tin {
 inline constexpr int kMaxEarDegree = 10;
 
 struct Triangulation::RemovalScratch {
+  explicit RemovalScratch(std::uint64_t seed) : star_order(static_cast<std::minstd_rand::result_type>(seed)) {}
+
   // Gamma: the removed vertex's neighbours counter-clockwise; gamma[i] starts
   // the star triangle fan[i] = (p, gamma[i], gamma[i + 1]), whose neighbour
   // across the edge of Gamma is outer[i] (none on the frame's own edges), and
@@ -40,8 +43,10 @@ struct Triangulation::RemovalScratch {
   };
   std::vector<Cell> cells;
 
-  // The paper's scratch triangulation (star_delaunay_by_insertion).
+  // The paper's scratch triangulation (star_delaunay_by_insertion), and,
+  // with the walk, the generator of its insertion orders (remove_vertex).
   std::unique_ptr<Triangulation> star;
+  std::minstd_rand star_order;
   std::vector<VertexId> finite, global_of;
   std::vector<std::pair<VertexId, VertexId>> local_of, boundary;
   std::vector<char> inside;
