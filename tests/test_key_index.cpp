@@ -3,7 +3,8 @@
 // (past a point key's 30 inline bytes), held by their vertex or spelled
 // out, keys whose hashes share a home slot or all 31 bits a slot keeps,
 // erasures in every position of a run of colliding keys, a key moving
-// between its vertex and its spelling, and growth from empty.
+// between its vertex and its spelling, growth from empty, and the whole
+// index set at once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,6 +88,37 @@ TEST(KeyIndex, AgreesWithAMap) {
       if (step % 5000 == 0) expect_same(index, reference, range, names);
     }
     expect_same(index, reference, range, names);
+  }
+}
+
+// The editor's whole index at once (set_named_each, its slots fetched ahead)
+// is the index that set_named() on each key in turn makes, also over keys
+// there already (spelled, or named by another vertex of the same key).
+TEST(KeyIndex, SettingEachAtOnceIsSettingEachInTurn) {
+  for (const std::size_t range : {1u, 20u, 30000u}) {
+    Names names;
+    std::vector<VertexId> vertices;
+    std::mt19937_64 random(range);
+    for (std::size_t n = 0; n < range; ++n)
+      if (random() % 3 != 0) vertices.push_back(vertex_named(n, random() % 4 == 0));
+    std::shuffle(vertices.begin(), vertices.end(), random);
+    KeyIndex one_by_one, at_once;
+    std::unordered_map<std::string, VertexId> reference;
+    for (std::size_t n = 0; n < range; n += 5) {  // Keys there before, spelled.
+      for (KeyIndex* index : {&one_by_one, &at_once}) index->set_spelled(std::to_string(n), VertexId::none(), names);
+      reference[std::to_string(n)] = VertexId::none();
+    }
+    for (const VertexId v : vertices) {
+      one_by_one.set_named(key_of_vertex(v), v, names);
+      reference[key_of_vertex(v)] = v;
+    }
+    std::vector<std::string> keys;
+    for (const VertexId v : vertices) keys.push_back(key_of_vertex(v));
+    at_once.set_named_each(
+        vertices.size(), [&](std::size_t i) { return std::string_view(keys[i]); },
+        [&](std::size_t i) { return vertices[i]; }, names);
+    expect_same(one_by_one, reference, range, names);
+    expect_same(at_once, reference, range, names);
   }
 }
 

@@ -83,10 +83,13 @@ void EditableTin::name_vertex(VertexId v, const KeyedPoint& point) {
 
 void EditableTin::ensure_key_index() const {
   if (key_index_ready_) return;
-  vertex_of_key_.reserve(tin_.vertex_count());
+  std::vector<VertexId> live;
+  live.reserve(tin_.vertex_count());
   for (std::uint32_t k = 0; k < names_.size(); ++k)
-    if (tin_.is_live(VertexId(named_from_ + k)))
-      vertex_of_key_.set_named(names_[k].key.view(), VertexId(named_from_ + k), key_of_named());
+    if (tin_.is_live(VertexId(named_from_ + k))) live.push_back(VertexId(named_from_ + k));
+  vertex_of_key_.set_named_each(
+      live.size(), [&](std::size_t i) { return key_of_named()(live[i]); }, [&](std::size_t i) { return live[i]; },
+      key_of_named());
   key_index_ready_ = true;
 }
 

@@ -75,6 +75,39 @@ class KeyIndex {
     slot.reference = vertex.value();
   }
 
+  // set_named(key_at(i), vertex_at(i), key_of) for i < count, in that
+  // order, with the same table as a result: an editor's whole index after a
+  // load. Each slot is fetched a few keys before its key is placed, so that
+  // the cache misses of a large table overlap instead of following one
+  // another (at 10^6 keys nearly every placement misses).
+  template <class KeyAt, class VertexAt, class KeyOf>
+  void set_named_each(std::size_t count, const KeyAt& key_at, const VertexAt& vertex_at, const KeyOf& key_of) {
+    reserve(size_ + count);
+    constexpr std::size_t kAhead = 16;
+    std::uint32_t tags[kAhead];
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = 0; i < count + kAhead; ++i) {
+      if (i >= kAhead) {
+        const std::size_t k = i - kAhead;
+        const std::string_view key = key_at(k);
+        const VertexId vertex = vertex_at(k);
+        assert(!vertex.is_none() && !is_spelled(vertex.value()) && key_of(vertex) == key);
+        Slot& slot = slots_[probe(key, tags[k % kAhead], short_key_of(key), key_of)];
+        if (slot.tag == 0) {
+          slot = {tags[k % kAhead], 0, short_key_of(key)};
+          ++size_;
+        } else if (is_spelled(slot.reference)) {
+          release_spelled(slot.reference);
+        }
+        slot.reference = vertex.value();
+      }
+      if (i < count) {
+        tags[i % kAhead] = tag_of(key_at(i));
+        __builtin_prefetch(&slots_[tags[i % kAhead] & mask]);
+      }
+    }
+  }
+
   // Makes `key` name `vertex` (none, or a vertex whose key the owner does
   // not keep), keeping the key's spelling.
   template <class KeyOf>
