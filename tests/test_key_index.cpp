@@ -93,7 +93,7 @@ TEST(KeyIndex, AgreesWithAMap) {
 
 // The editor's whole index at once (set_named_each, its slots fetched ahead)
 // is the index that set_named() on each key in turn makes, also over keys
-// there already (spelled, or named by another vertex of the same key).
+// there already (spelled out, naming no point), which become named.
 TEST(KeyIndex, SettingEachAtOnceIsSettingEachInTurn) {
   for (const std::size_t range : {1u, 20u, 30000u}) {
     Names names;
