@@ -34,7 +34,7 @@ TEST(WalkStarts, OnlineInsertionGivesTheDagsTriangles) {
       // near, or not points at all) changes nothing.
       const std::uint64_t version = walk.version();
       for (const Point2& q : {p, Point2{NAN, 0.0}, Point2{INFINITY, -INFINITY}, Point2{-1e300, 1e300}})
-        walk.prefetch_insertion(q), dag.prefetch_insertion(q);
+        for (const Triangulation* t : {&walk, &dag}) t->prefetch_insertion(q);
       ASSERT_EQ(walk.version(), version);
       const InsertResult a = walk.insert(p), b = dag.insert(p);
       ASSERT_EQ(a.vertex, b.vertex);

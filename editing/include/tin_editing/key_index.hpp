@@ -70,9 +70,7 @@ class KeyIndex {
   template <class KeyOf>
   void set_named(std::string_view key, VertexId vertex, const KeyOf& key_of) {
     assert(!vertex.is_none() && !is_spelled(vertex.value()) && key_of(vertex) == key);
-    Slot& slot = slot_for(key, key_of);
-    if (slot.tag != 0 && is_spelled(slot.reference)) release_spelled(slot.reference);
-    slot.reference = vertex.value();
+    name(slot_for(key, key_of), vertex);
   }
 
   // set_named(key_at(i), vertex_at(i), key_of) for i < count, in that
@@ -92,14 +90,7 @@ class KeyIndex {
         const std::string_view key = key_at(k);
         const VertexId vertex = vertex_at(k);
         assert(!vertex.is_none() && !is_spelled(vertex.value()) && key_of(vertex) == key);
-        Slot& slot = slots_[probe(key, tags[k % kAhead], short_key_of(key), key_of)];
-        if (slot.tag == 0) {
-          slot = {tags[k % kAhead], 0, short_key_of(key)};
-          ++size_;
-        } else if (is_spelled(slot.reference)) {
-          release_spelled(slot.reference);
-        }
-        slot.reference = vertex.value();
+        name(slot_with_tag(key, tags[k % kAhead], key_of), vertex);
       }
       if (i < count) {
         tags[i % kAhead] = tag_of(key_at(i));
@@ -206,7 +197,11 @@ class KeyIndex {
   template <class KeyOf>
   Slot& slot_for(std::string_view key, const KeyOf& key_of) {
     if (4 * (size_ + 1) > 3 * slots_.size()) rehash(slots_.empty() ? 16 : 2 * slots_.size());
-    const std::uint32_t tag = tag_of(key);
+    return slot_with_tag(key, tag_of(key), key_of);
+  }
+  // The same in a table with room for it, the key's tag known.
+  template <class KeyOf>
+  Slot& slot_with_tag(std::string_view key, std::uint32_t tag, const KeyOf& key_of) {
     const std::uint64_t short_key = short_key_of(key);
     Slot& slot = slots_[probe(key, tag, short_key, key_of)];
     if (slot.tag == 0) {
@@ -214,6 +209,11 @@ class KeyIndex {
       ++size_;
     }
     return slot;
+  }
+  // The slot refers to `vertex` (set_named), no longer to a spelled entry.
+  void name(Slot& slot, VertexId vertex) {
+    if (is_spelled(slot.reference)) release_spelled(slot.reference);
+    slot.reference = vertex.value();
   }
 
   void release_spelled(std::uint32_t reference) {
