@@ -7,6 +7,10 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -54,6 +58,8 @@ struct Stored {
   Model points;
   std::set<CoordinateTriangle> triangles;
   std::size_t triangle_rows = 0;
+  // By fid: min x, max x, min y, max y; as the R-trees hold them, and the rows' own.
+  std::map<std::int64_t, std::array<double, 4>> points_indexed, triangles_indexed, points_boxes, triangles_boxes;
 };
 
 Stored read_stored(const fs::path& path) {
@@ -84,8 +90,51 @@ Stored read_stored(const fs::path& path) {
     ++stored.triangle_rows;
   }
   sqlite3_finalize(s);
+  // Each layer's R-tree (the GeoPackage spatial index) holds every row once,
+  // with the row's box rounded outwards to floats.
+  auto boxes = [&](const char* sql) {
+    std::map<std::int64_t, std::array<double, 4>> out;
+    sqlite3_prepare_v2(db, sql, -1, &s, nullptr);
+    while (sqlite3_step(s) == SQLITE_ROW)
+      out[sqlite3_column_int64(s, 0)] = {sqlite3_column_double(s, 1), sqlite3_column_double(s, 2),
+                                         sqlite3_column_double(s, 3), sqlite3_column_double(s, 4)};
+    sqlite3_finalize(s);
+    return out;
+  };
+  std::map<std::int64_t, std::array<double, 4>> expected_points, expected_triangles;
+  for (const auto& [fid, xy] : xy_of_fid) expected_points[fid] = {xy.first, xy.first, xy.second, xy.second};
+  sqlite3_prepare_v2(db, "SELECT fid, a, b, c FROM triangles", -1, &s, nullptr);
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    std::array<double, 4> box{HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL};
+    for (int k = 1; k <= 3; ++k) {
+      const auto [x, y] = xy_of_fid[sqlite3_column_int64(s, k)];
+      box = {std::min(box[0], x), std::max(box[1], x), std::min(box[2], y), std::max(box[3], y)};
+    }
+    expected_triangles[sqlite3_column_int64(s, 0)] = box;
+  }
+  sqlite3_finalize(s);
+  stored.points_indexed = boxes("SELECT id, minx, maxx, miny, maxy FROM rtree_points_geom");
+  stored.triangles_indexed = boxes("SELECT id, minx, maxx, miny, maxy FROM rtree_triangles_geom");
+  stored.points_boxes = std::move(expected_points);
+  stored.triangles_boxes = std::move(expected_triangles);
   sqlite3_close(db);
   return stored;
+}
+
+// The R-tree's boxes against the rows' own: the same fids, each box the
+// row's rounded outwards by less than a float's step.
+void expect_indexed(const std::map<std::int64_t, std::array<double, 4>>& indexed,
+                    const std::map<std::int64_t, std::array<double, 4>>& rows, const std::string& what) {
+  ASSERT_EQ(indexed.size(), rows.size()) << what << ": the R-tree and the layer differ in rows";
+  for (const auto& [fid, box] : rows) {
+    const auto it = indexed.find(fid);
+    ASSERT_NE(it, indexed.end()) << what << ": row " << fid << " is not in the R-tree";
+    for (int k = 0; k < 4; ++k) {
+      const double held = it->second[k], own = box[k];
+      EXPECT_TRUE(k % 2 == 0 ? held <= own : held >= own) << what << ": row " << fid << "'s box is not covered";
+      EXPECT_LE(std::abs(held - own), 1e-6 * (1 + std::abs(own))) << what << ": row " << fid << "'s box is not its own";
+    }
+  }
 }
 
 void expect_site_holds(const fs::path& path, const Model& model, const std::string& step) {
@@ -94,6 +143,8 @@ void expect_site_holds(const fs::path& path, const Model& model, const std::stri
   const std::set<CoordinateTriangle> fresh = fresh_triangles(model);
   EXPECT_EQ(stored.triangle_rows, stored.triangles.size()) << step << ": a triangle stored twice";
   ASSERT_EQ(stored.triangles, fresh) << step;
+  expect_indexed(stored.points_indexed, stored.points_boxes, step + ", points");
+  expect_indexed(stored.triangles_indexed, stored.triangles_boxes, step + ", triangles");
 }
 
 struct TempDir {
@@ -295,6 +346,78 @@ TEST(Session, AFailedEditChangesNothing) {
   model["12"] = {3, 3, 3};
   model["3"] = {7, 7, 7};
   expect_site_holds(site, model, "import --update");
+}
+
+// A script that replaces most of a site's points rewrites both layers: their
+// R-trees are made again after the rows are written (not kept up row by
+// row), and the editor's questions about the site's ids are answered from
+// the ids read whole once there are many. Then a small edit keeps the remade
+// trees up through their triggers, and undo rewrites the layers back.
+TEST(Session, AScriptThatRewritesMostOfTheSiteKeepsItsLayersAndIndexWhole) {
+  TempDir dir("rewrite");
+  const fs::path site = dir.path / "site.gpkg";
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(0, 1000);
+  auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return std::string(text);
+  };
+  Model model;
+  for (int i = 1; i <= 400; ++i) model[std::to_string(i)] = {coordinate(random), coordinate(random), double(i)};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  const Model created = model;
+  // 300 new ids first (each a question the site answers: none), then 300
+  // of the site's removed and 50 moved, most asked after the ids are read.
+  std::string script;
+  for (int i = 0; i < 300; ++i) {
+    const ModelPoint p{coordinate(random), coordinate(random), 1.5};
+    script += "add n" + std::to_string(i) + " " + number(p.x) + " " + number(p.y) + " 1.5\n";
+    model["n" + std::to_string(i)] = p;
+  }
+  for (int i = 1; i <= 300; ++i) {
+    script += "remove " + std::to_string(i) + "\n";
+    model.erase(std::to_string(i));
+  }
+  for (int i = 301; i <= 350; ++i) {
+    const ModelPoint p{coordinate(random), coordinate(random), 2.5};
+    script += "move " + std::to_string(i) + " " + number(p.x) + " " + number(p.y) + " 2.5\n";
+    model[std::to_string(i)] = p;
+  }
+  Session s(site);
+  const EditSummary summary = s.apply(script, "day.txt", "apply");
+  EXPECT_EQ(summary.added, 300u);
+  EXPECT_EQ(summary.removed, 300u);
+  EXPECT_EQ(summary.moved, 50u);
+  expect_site_holds(site, model, "the long script");
+
+  // Lines after the ids were read whole still meet the site's ids.
+  std::string many_new;
+  for (int i = 0; i < 400; ++i) many_new += "add m" + std::to_string(i) + " " + number(coordinate(random)) + " 0.5 0\n";
+  auto expect_refused = [&](const std::string& last, const std::string& message) {
+    try {
+      Session(site).apply(many_new + last, "late.txt", "apply");
+      ADD_FAILURE() << "no error, expected " << message;
+    } catch (const SiteError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
+    expect_site_holds(site, model, message);
+  };
+  expect_refused("add 390 1 2 3\n", "late.txt:401: duplicate id '390' in 'add 390 1 2 3'");
+  expect_refused("remove 7\n", "late.txt:401: unknown id '7' in 'remove 7'");
+  expect_refused("move n9 1 2 3\nadd n9 4 5 6\n", "late.txt:402: duplicate id 'n9' in 'add n9 4 5 6'");
+
+  // A small edit in a new process: the remade R-trees' triggers keep them up.
+  Session(site).add({"extra", 500.5, 500.25, 7, std::nullopt}, "add extra");
+  model["extra"] = {500.5, 500.25, 7};
+  expect_site_holds(site, model, "an add after the long script");
+  Session again(site);
+  again.undo(2);
+  expect_site_holds(site, created, "undo of the add and the script");
+  again.redo(1);
+  model.erase("extra");
+  expect_site_holds(site, model, "redo of the script");
 }
 
 TEST(Session, AGeographicSiteKeepsItsFrameForLaterPoints) {

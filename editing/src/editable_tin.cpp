@@ -96,7 +96,14 @@ void EditableTin::ensure_key_index() const {
 VertexId EditableTin::vertex_of(const PointKey& key) const {
   ensure_key_index();
   if (const std::optional<VertexId> v = vertex_of_key_.find(key.view(), key_of_named())) return *v;
-  return directory_ ? directory_->vertex_of(key) : VertexId::none();
+  if (!directory_) return VertexId::none();
+  // The directory answers for the TIN at adoption, which stays as it was, so
+  // its answer is kept: an edit asks for its key two or three times (the
+  // script's check, the edit's own, the caller's look at the point before),
+  // and a site's directory answers each question with a query.
+  const VertexId v = directory_->vertex_of(key);
+  vertex_of_key_.set_spelled(key.view(), v, key_of_named());
+  return v;
 }
 
 void EditableTin::set_key(const PointKey& key, VertexId v) {

@@ -47,6 +47,12 @@ struct TripleHash {
   }
 };
 
+// Looks string_view keys up in a map by std::string without a copy.
+struct IdHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view id) const { return std::hash<std::string_view>{}(id); }
+};
+
 bool valid_id(const std::string& id) {
   if (id.empty()) return false;
   for (char c : id)
@@ -98,6 +104,10 @@ struct Session::Memory final : editing::KeyDirectory {
   std::vector<TriangleId> written_slots;     // Triangle slots written since the site's were.
   // The points read from the site or made by edits, by handle.
   mutable std::unordered_map<std::uint32_t, PointState> state_cache;
+  // The site's point ids, read whole after many questions (vertex_of).
+  static constexpr std::size_t kQuestionsBeforeReading = 256;
+  mutable std::size_t questions = 0;
+  mutable std::optional<std::unordered_map<std::string, std::int64_t, IdHash, std::equal_to<>>> fid_of_id;
   std::uint64_t generation = 0;
   bool at_current = true;  // False after a look at another version.
   bool journaled = false;
@@ -163,9 +173,23 @@ struct Session::Memory final : editing::KeyDirectory {
     return it->second;
   }
 
-  // editing::KeyDirectory, for the vertices at opening.
+  // editing::KeyDirectory, for the vertices at opening. The editor keeps
+  // every answer, so a key is asked at most once; a script that names many
+  // of the site's ids, or many new ones, has the whole id index read in one
+  // pass instead, once it has asked about a quarter as many keys as the site
+  // has points (the pass then costs no more than the queries so far).
   VertexId vertex_of(const editing::PointKey& key) const override {
-    const std::optional<std::int64_t> fid = site.fid_of(std::string(key.view()));
+    if (!fid_of_id && ++questions > kQuestionsBeforeReading + tin.size() / 4) {
+      fid_of_id.emplace();
+      fid_of_id->reserve(site.largest_point_fid());
+      site.read_point_ids([&](std::int64_t fid, std::string_view id) { fid_of_id->emplace(id, fid); });
+    }
+    std::optional<std::int64_t> fid;
+    if (!fid_of_id) {
+      fid = site.fid_of(std::string(key.view()));
+    } else if (const auto it = fid_of_id->find(key.view()); it != fid_of_id->end()) {
+      fid = it->second;
+    }
     if (!fid) return VertexId::none();
     const std::optional<std::uint32_t> v = vertex_of_stored_fid(*fid);
     if (!v)
@@ -269,6 +293,24 @@ std::array<VertexId, 3> corners_of(const Triangulation& t, std::size_t slot) {
   const TriangleId id(static_cast<std::uint32_t>(slot));
   if (!t.is_live(id)) return {VertexId::none(), VertexId::none(), VertexId::none()};
   return {t.vertex(id, 0), t.vertex(id, 1), t.vertex(id, 2)};
+}
+
+// The slots in order, each once. A long script writes most slots many times
+// over: once the list holds an eighth as many as there are slots, a mark a
+// slot puts them in order in one pass, at a cost within a small factor of
+// the list's own (a sort of 10^7 writes took a second).
+std::vector<TriangleId> distinct_in_order(std::vector<TriangleId> slots, std::size_t slot_count) {
+  if (8 * slots.size() < slot_count) {
+    std::sort(slots.begin(), slots.end());
+    slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
+    return slots;
+  }
+  std::vector<bool> written(slot_count, false);
+  for (TriangleId slot : slots) written[slot.value()] = true;
+  slots.clear();
+  for (std::uint32_t k = 0; k < slot_count; ++k)
+    if (written[k]) slots.push_back(TriangleId(k));
+  return slots;
 }
 
 bool is_finite(const std::array<VertexId, 3>& c) {
@@ -467,6 +509,7 @@ EditSummary Session::run_edit(Edit& edit) {
     // The points the commands touch, as they are before.
     std::vector<TouchedPoint> touched;
     std::unordered_map<std::string, std::size_t> touched_index;
+    touched_index.reserve(edit.commands.size());
     for (const EditCommand& c : edit.commands)
       if (touched_index.emplace(c.id, touched.size()).second) {
         TouchedPoint t;
@@ -482,9 +525,7 @@ EditSummary Session::run_edit(Edit& edit) {
     std::unordered_map<std::array<VertexId, 3>, int, TripleHash> net;
     auto take_triangles = [&](bool count) {
       const Triangulation& t = m.tin.triangulation();
-      std::vector<TriangleId> written = m.tin.take_written_slots();
-      std::sort(written.begin(), written.end());
-      written.erase(std::unique(written.begin(), written.end()), written.end());
+      const std::vector<TriangleId> written = distinct_in_order(m.tin.take_written_slots(), t.triangle_slot_count());
       if (m.stored_corners.size() < t.triangle_slot_count())
         m.stored_corners.resize(t.triangle_slot_count(), {VertexId::none(), VertexId::none(), VertexId::none()});
       for (TriangleId slot : written) {
@@ -520,9 +561,8 @@ EditSummary Session::run_edit(Edit& edit) {
     m.grow();
     take_triangles(true);
 
-    // The points after, and their rows.
-    EditSummary summary;
-    std::vector<PointChange> changes;
+    // The points after.
+    std::size_t points_written = 0;
     for (TouchedPoint& t : touched) {
       t.after_vertex = m.tin.vertex_of(t.id);
       if (!t.after_vertex.is_none()) {
@@ -530,6 +570,25 @@ EditSummary Session::run_edit(Edit& edit) {
         if (v >= first_new_vertex) m.state_cache[v] = edit.pending[m.tin.row_of(t.after_vertex)];
         t.after = m.state(t.after_vertex);
       }
+      points_written += t.before != t.after;
+    }
+    std::size_t triangles_written = 0;
+    for (const auto& [t, count] : net) triangles_written += count != 0;
+    // A layer the edit rewrites a large part of (a quarter of its rows or
+    // more: a day's import, a long script) is written without its R-tree,
+    // which is made again from the rows at the end: per row, a trigger and
+    // an update of the tree cost several times what one pass over the layer
+    // does (docs/sessions.md).
+    const std::size_t live_points = m.tin.size();
+    const bool reindex_points = edit.write && 4 * points_written >= live_points;
+    const bool reindex_triangles = edit.write && 4 * triangles_written >= 2 * live_points;
+    if (reindex_points) site_.unindex_layer("points");
+    if (reindex_triangles) site_.unindex_layer("triangles");
+
+    // Their rows.
+    EditSummary summary;
+    std::vector<PointChange> changes;
+    for (TouchedPoint& t : touched) {
       if (t.before == t.after) {
         if (t.after) m.set_fid(t.after_vertex, t.before_fid);
         continue;
@@ -564,6 +623,8 @@ EditSummary Session::run_edit(Edit& edit) {
         ++summary.triangles_added;
         if (edit.write) insert_triangle(t);
       }
+    if (reindex_points) site_.index_layer("points");
+    if (reindex_triangles) site_.index_layer("triangles");
 
     if (edit.finish) edit.finish(*this);
     if (!edit.write) {
@@ -804,9 +865,9 @@ EditSummary Session::apply(std::string_view script, const std::string& script_na
   edit.command = command;
   edit.source = script_name;
   edit.build = [&](Session& s, Edit& e, const SiteState&) {
-    e.commands = parsed;
-    e.pending_of_command.assign(parsed.size(), 0);
-    for (std::size_t k = 0; k < parsed.size(); ++k) {
+    e.commands = std::move(parsed);  // The build runs once.
+    e.pending_of_command.assign(e.commands.size(), 0);
+    for (std::size_t k = 0; k < e.commands.size(); ++k) {
       EditCommand& c = e.commands[k];
       if (c.kind != EditCommand::Kind::add && c.kind != EditCommand::Kind::move) continue;
       if (!valid_id(c.id))

@@ -234,6 +234,13 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
   // The slot pages are read whole at every open: mapped, SQLite hands them
   // out from the page cache without copying each through a read().
   db_.execute("PRAGMA mmap_size = 17179869184");
+  // A long edit (a script, an import) changes more pages than SQLite's
+  // default cache of 2 MB holds: they spilled to the WAL, to be written
+  // there again at every later change, and the statement journals of the
+  // R-tree triggers went to temporary files. A script of 10^6 edits on 10^5
+  // points took 54 s so, 31 s with these (docs/sessions.md). The cache takes
+  // memory only for the pages an edit uses.
+  db_.execute("PRAGMA cache_size = -262144; PRAGMA temp_store = MEMORY");
 }
 
 void Site::check_layout() {
@@ -367,6 +374,11 @@ void Site::read_points(const std::function<void(std::int64_t, const std::string&
     p.work_x = s.real(5), p.work_y = s.real(6);
     each(s.integer(0), s.text(1), p);
   }
+}
+
+void Site::read_point_ids(const std::function<void(std::int64_t, std::string_view)>& each) {
+  Statement s = db_.prepare("SELECT fid, point_id FROM points");
+  while (s.step()) each(s.integer(0), s.text(1));
 }
 
 std::optional<std::int64_t> Site::fid_of(const std::string& id) {
@@ -525,9 +537,22 @@ void Site::delete_versions_after(std::uint64_t version) {
 }
 
 void Site::index_layers() {
-  for (const std::string t : {"points", "triangles"})
-    db_.execute("INSERT INTO rtree_" + t + "_geom SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), ST_MaxY(geom) FROM " +
-                t + " WHERE geom NOT NULL AND NOT ST_IsEmpty(geom);" + rtree_triggers_sql(t));
+  for (const std::string t : {"points", "triangles"}) index_layer(t);
+}
+
+void Site::index_layer(const std::string& t) {
+  db_.execute("INSERT INTO rtree_" + t + "_geom SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), ST_MaxY(geom) FROM " +
+              t + " WHERE geom NOT NULL AND NOT ST_IsEmpty(geom);" + rtree_triggers_sql(t));
+}
+
+void Site::unindex_layer(const std::string& t) {
+  // Dropped and made anew rather than emptied: a DELETE of every row of an
+  // R-tree rebalances it row by row.
+  const std::string r = "rtree_" + t + "_geom";
+  std::string sql;
+  for (const char* trigger : {"_insert", "_update1", "_update2", "_update3", "_update4", "_delete"})
+    sql += "DROP TRIGGER IF EXISTS " + r + trigger + ";";
+  db_.execute(sql + "DROP TABLE " + r + ";" + rtree_table_sql(t));
 }
 
 void Site::touch_contents() {

@@ -177,7 +177,8 @@ class EditableTin {
   Triangulation tin_;
   // Live vertices by key, built at the first look-up after a load (a batch
   // build that is never edited by key needs none). After adopt(), only the
-  // keys edited since, over the directory (none: the key's point is gone).
+  // keys edited or looked up since, over the directory (none: the key names
+  // no point, or its point is gone).
   // It holds our named vertices by reference, comparing keys with names_.
   mutable KeyIndex vertex_of_key_;
   mutable bool key_index_ready_ = true;

@@ -164,6 +164,8 @@ class Site {
 
   // One point by its id or by its fid (none: no such point).
   std::optional<std::int64_t> fid_of(const std::string& id);
+  // Every point's fid and id, in one pass.
+  void read_point_ids(const std::function<void(std::int64_t fid, std::string_view id)>& each);
   std::optional<std::pair<std::string, PointState>> point_of_fid(std::int64_t fid);
 
   // --- The stored slots ------------------------------------------------------
@@ -183,7 +185,14 @@ class Site {
   void insert_triangle(std::array<std::int64_t, 3> fids, const std::array<Point3, 3>& corners);
   void delete_triangle(std::array<std::int64_t, 3> fids);
   void delete_all_triangles();
+  // Fills both layers' R-trees and makes their triggers.
   void index_layers();
+  // An edit that rewrites much of a layer (`layer`: "points" or
+  // "triangles") drops its R-tree and triggers first, and has them made
+  // again from the rows at the end, in the same transaction: one pass over
+  // the layer instead of a trigger and a tree update for every row written.
+  void unindex_layer(const std::string& layer);
+  void index_layer(const std::string& layer);
 
   // --- History -------------------------------------------------------------
   void append_version(const VersionRecord& record, const std::vector<PointChange>& changes);
