@@ -18,7 +18,10 @@ Printed, each the best of the rounds:
   (the edits), write_s, and the command's wall time, process start included;
 - the edits per edit against the library's walk + journal per edit;
 - CGAL's hierarchy for the 10^6 edits against the command's edits, and
-  against the whole command.
+  against the whole command;
+- `tin session apply` of the same script on a site made from the base
+  points (`tin session create`, timed apart): the edits as one version of a
+  survey site, its GeoPackage layers and R-trees rewritten.
 
 usage: bench_replay.py [--bin build/bin] [--reps 3] [--dir /tmp/tin-bench-replay]
                        [--json bench-replay.json] [--quick]
@@ -65,6 +68,23 @@ def run_replay(tin, directory):
     return stats
 
 
+def run_session(tin, directory):
+    """`tin session create` of the base points, then `tin session apply` of the script: the same edits
+    as one version of a survey site, written to its GeoPackage (both layers and their R-trees)."""
+    site = os.path.join(directory, "site.gpkg")
+    for suffix in ("", "-wal", "-shm"):
+        if os.path.exists(site + suffix):
+            os.remove(site + suffix)
+    start = time.monotonic()
+    subprocess.run([tin, "session", "create", site, "--from", os.path.join(directory, "base.xyz")], check=True,
+                   capture_output=True)
+    create_s = time.monotonic() - start
+    start = time.monotonic()
+    subprocess.run([tin, "session", "apply", site, os.path.join(directory, "steady.txt")], check=True,
+                   capture_output=True)
+    return {"create_s": create_s, "apply_s": time.monotonic() - start}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--bin", default="build/bin", help="the directory of tin and tin-bench-dynamic")
@@ -87,23 +107,28 @@ def main():
     for r in range(max(1, args.reps)):
         peers = run_peers(bench_dynamic, args.dir, args.quick, r)
         replay = run_replay(tin, args.dir)
-        rounds.append({"peers": peers, "replay": replay})
+        session = run_session(tin, args.dir)
+        rounds.append({"peers": peers, "replay": replay, "session": session})
         print(f"round {r + 1}: hierarchy {peers['hierarchy_ns']:.0f} ns/edit, walk + journal "
               f"{peers['walk_journal_ns']:.0f}; replay edits {1e9 * replay['edits_s'] / replay['commands']:.0f} "
               f"ns/edit, read {replay['read_s']:.3f} s, names {replay['names_s']:.3f} s, "
-              f"base {replay['base_s']:.3f} s, write {replay['write_s']:.3f} s, wall {replay['wall_s']:.3f} s",
+              f"base {replay['base_s']:.3f} s, write {replay['write_s']:.3f} s, wall {replay['wall_s']:.3f} s; "
+              f"session create {session['create_s']:.3f} s, apply {session['apply_s']:.3f} s",
               flush=True)
 
     edits = rounds[0]["replay"]["commands"]
     best = {key: min(r["peers"][key] for r in rounds) for key in rounds[0]["peers"]}
     for key in ("read_s", "names_s", "base_s", "edits_s", "write_s", "wall_s"):
         best[key] = min(r["replay"][key] for r in rounds)
+    for key in ("create_s", "apply_s"):
+        best["session_" + key] = min(r["session"][key] for r in rounds)
     replay_edit_ns = 1e9 * best["edits_s"] / edits
     hierarchy_s = best["hierarchy_ns"] * edits * 1e-9
     ratios = {
         "replay_edits_over_library_walk_journal": replay_edit_ns / best["walk_journal_ns"],
         "hierarchy_over_replay_edits": best["hierarchy_ns"] / replay_edit_ns,
         "hierarchy_over_replay_command": hierarchy_s / best["wall_s"],
+        "session_apply_over_replay_command": best["session_apply_s"] / best["wall_s"],
     }
     print(f"\n{edits} edits on {rounds[0]['replay']['base_points']} base points, best of {len(rounds)}:")
     print(f"  CGAL hierarchy         {best['hierarchy_ns']:8.0f} ns/edit ({hierarchy_s:.3f} s)")
@@ -112,6 +137,9 @@ def main():
           f"{ratios['replay_edits_over_library_walk_journal']:.2f}x the library's")
     print(f"  tin replay, reading    read {best['read_s']:.3f} s + names {best['names_s']:.3f} s; "
           f"base {best['base_s']:.3f} s; write {best['write_s']:.3f} s; the command {best['wall_s']:.3f} s")
+    print(f"  tin session apply      {best['session_apply_s']:.3f} s for the script as one version of a site "
+          f"(its create from the base points {best['session_create_s']:.3f} s): "
+          f"{ratios['session_apply_over_replay_command']:.2f}x tin replay's command")
     print(f"  hierarchy / replay's edits   {ratios['hierarchy_over_replay_edits']:.2f}")
     print(f"  hierarchy / the whole command {ratios['hierarchy_over_replay_command']:.2f}")
     with open(args.json, "w") as f:

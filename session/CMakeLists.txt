@@ -6,6 +6,7 @@ find_package(SQLite3 REQUIRED)
 add_library(tin_session
   src/sqlite_database.cpp
   src/geopackage_geometry.cpp
+  src/rtree_bulk_load.cpp
   src/site.cpp
   src/session.cpp
 )

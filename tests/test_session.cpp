@@ -19,6 +19,8 @@
 
 #include "tin/triangulation.hpp"
 #include "tin_session/geopackage_geometry.hpp"
+#include "tin_session/rtree_bulk_load.hpp"
+#include "tin_session/sqlite_database.hpp"
 #include "tin_session/session.hpp"
 #include "tin_session/site_error.hpp"
 
@@ -60,6 +62,7 @@ struct Stored {
   std::size_t triangle_rows = 0;
   // By fid: min x, max x, min y, max y; as the R-trees hold them, and the rows' own.
   std::map<std::int64_t, std::array<double, 4>> points_indexed, triangles_indexed, points_boxes, triangles_boxes;
+  std::vector<std::string> index_checks;  // SQLite's rtreecheck() of each R-tree: "ok" when sound.
 };
 
 Stored read_stored(const fs::path& path) {
@@ -113,6 +116,12 @@ Stored read_stored(const fs::path& path) {
     expected_triangles[sqlite3_column_int64(s, 0)] = box;
   }
   sqlite3_finalize(s);
+  for (const char* check : {"SELECT rtreecheck('rtree_points_geom')", "SELECT rtreecheck('rtree_triangles_geom')"}) {
+    sqlite3_prepare_v2(db, check, -1, &s, nullptr);
+    EXPECT_EQ(sqlite3_step(s), SQLITE_ROW);
+    stored.index_checks.push_back(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
+    sqlite3_finalize(s);
+  }
   stored.points_indexed = boxes("SELECT id, minx, maxx, miny, maxy FROM rtree_points_geom");
   stored.triangles_indexed = boxes("SELECT id, minx, maxx, miny, maxy FROM rtree_triangles_geom");
   stored.points_boxes = std::move(expected_points);
@@ -143,6 +152,7 @@ void expect_site_holds(const fs::path& path, const Model& model, const std::stri
   const std::set<CoordinateTriangle> fresh = fresh_triangles(model);
   EXPECT_EQ(stored.triangle_rows, stored.triangles.size()) << step << ": a triangle stored twice";
   ASSERT_EQ(stored.triangles, fresh) << step;
+  EXPECT_EQ(stored.index_checks, (std::vector<std::string>{"ok", "ok"})) << step;
   expect_indexed(stored.points_indexed, stored.points_boxes, step + ", points");
   expect_indexed(stored.triangles_indexed, stored.triangles_boxes, step + ", triangles");
 }
@@ -725,6 +735,78 @@ TEST(Site, ASecondWriterIsToldTheSiteIsLocked) {
   other.add({"4", 4, 4, 4, std::nullopt}, "add");
   model["4"] = {4, 4, 4};
   expect_site_holds(site, model, "after the lock is released");
+}
+
+// Trees whose root is a leaf, or one, two or three levels above the leaves: what bulk_load_rtree
+// writes, SQLite's rtree module checks (rtreecheck), searches as a brute
+// force over the boxes does, and goes on editing soundly.
+TEST(RtreeBulkLoad, ATreeTheModuleChecksSearchesAndEdits) {
+  TempDir dir("rtree");
+  for (const std::size_t count : {std::size_t(1), std::size_t(40), std::size_t(300), std::size_t(3000), std::size_t(140000)}) {
+    const fs::path path = dir.path / ("boxes" + std::to_string(count) + ".sqlite");
+    Database db(path, Database::Mode::create, 1000);
+    db.execute("CREATE VIRTUAL TABLE boxes USING rtree(id, minx, maxx, miny, maxy)");
+    std::mt19937_64 random(count);
+    std::uniform_real_distribution<double> place(-500, 500), size(0, 3);
+    std::vector<RtreeBox> boxes;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double x = place(random), y = place(random);
+      boxes.push_back({std::int64_t(3 * i + 1), x, x + size(random), y, y + size(random)});
+    }
+    db.execute("BEGIN");
+    bulk_load_rtree(db, "boxes", boxes);
+    db.execute("COMMIT");
+    auto check = [&](const std::string& when) {
+      Statement s = db.prepare("SELECT rtreecheck('boxes')");
+      ASSERT_TRUE(s.step());
+      EXPECT_EQ(s.text(0), "ok") << count << " boxes, " << when;
+    };
+    check("loaded");
+    auto expect_search_finds = [&](const std::string& when) {
+      std::uniform_real_distribution<double> corner(-520, 520);
+      std::size_t met = 0;
+      for (int q = 0; q < 20; ++q) {
+        const double x = corner(random), y = corner(random), w = q % 2 ? 40 : 400;
+        std::set<std::int64_t> found, meeting, near;
+        Statement s = db.prepare("SELECT id FROM boxes WHERE minx <= ? AND maxx >= ? AND miny <= ? AND maxy >= ?");
+        s.bind(1, x + w).bind(2, x).bind(3, y + w).bind(4, y);
+        while (s.step()) found.insert(s.integer(0));
+        // Every box that meets the window is found (the floats hold the
+        // boxes rounded outwards), and none farther than a float's rounding.
+        auto meets = [&](const RtreeBox& b, double slack) {
+          return b.min_x <= x + w + slack && b.max_x >= x - slack && b.min_y <= y + w + slack && b.max_y >= y - slack;
+        };
+        for (const RtreeBox& b : boxes) {
+          if (meets(b, 0)) meeting.insert(b.id);
+          if (meets(b, 1e-3)) near.insert(b.id);
+        }
+        EXPECT_TRUE(std::includes(found.begin(), found.end(), meeting.begin(), meeting.end())) << count << " boxes, " << when;
+        EXPECT_TRUE(std::includes(near.begin(), near.end(), found.begin(), found.end())) << count << " boxes, " << when;
+        met += meeting.size();
+      }
+      if (count >= 40) {
+        EXPECT_GT(met, 0u) << "windows that meet no box test nothing";
+      }
+    };
+    expect_search_finds("loaded");
+    // The module's own edits on the packed tree: deletions (full nodes
+    // emptied, dissolved), insertions (full nodes split).
+    db.execute("BEGIN");
+    Statement erase = db.prepare("DELETE FROM boxes WHERE id = ?");
+    for (std::size_t i = 0; i < boxes.size(); i += 2) erase.bind(1, boxes[i].id).run();
+    std::vector<RtreeBox> kept;
+    for (std::size_t i = 1; i < boxes.size(); i += 2) kept.push_back(boxes[i]);
+    Statement insert = db.prepare("INSERT INTO boxes VALUES(?, ?, ?, ?, ?)");
+    for (std::size_t i = 0; i < count / 2 + 1; ++i) {
+      const double x = place(random), y = place(random);
+      kept.push_back({std::int64_t(3 * i + 2), x, x + 1, y, y + 1});
+      insert.bind(1, kept.back().id).bind(2, x).bind(3, x + 1).bind(4, y).bind(5, y + 1).run();
+    }
+    db.execute("COMMIT");
+    boxes = kept;
+    check("edited");
+    expect_search_finds("edited");
+  }
 }
 
 TEST(GeoPackageGeometry, BlobsHoldTheHeaderEnvelopeAndWkb) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sqlite3.h>
 
+#include "tin_session/rtree_bulk_load.hpp"
 #include "tin_session/site_error.hpp"
 
 namespace tin::session {
@@ -541,8 +542,12 @@ void Site::index_layers() {
 }
 
 void Site::index_layer(const std::string& t) {
-  db_.execute("INSERT INTO rtree_" + t + "_geom SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), ST_MaxY(geom) FROM " +
-              t + " WHERE geom NOT NULL AND NOT ST_IsEmpty(geom);" + rtree_triggers_sql(t));
+  std::vector<RtreeBox> boxes;
+  Statement read = db_.prepare("SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), ST_MaxY(geom) FROM " + t +
+                               " WHERE geom NOT NULL AND NOT ST_IsEmpty(geom)");
+  while (read.step()) boxes.push_back({read.integer(0), read.real(1), read.real(2), read.real(3), read.real(4)});
+  bulk_load_rtree(db_, "rtree_" + t + "_geom", std::move(boxes));
+  db_.execute(rtree_triggers_sql(t));
 }
 
 void Site::unindex_layer(const std::string& t) {
