@@ -430,6 +430,45 @@ TEST(Session, AScriptThatRewritesMostOfTheSiteKeepsItsLayersAndIndexWhole) {
   expect_site_holds(site, model, "redo of the script");
 }
 
+// A site whose triangles layer has no R-tree (made before sites had one,
+// or its index dropped in a GIS) takes a long script all the same, and is
+// left without one.
+TEST(Session, ALayerWithoutAnRtreeIsRewrittenWithoutOne) {
+  TempDir dir("no_rtree");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  for (int i = 0; i < 60; ++i) model[std::to_string(i + 1)] = {double(i % 8) * 3 + 0.5 * (i / 8), double(i / 8) * 2, 1};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(site.c_str(), &db), SQLITE_OK);
+  std::string drop;
+  for (const char* trigger : {"insert", "update1", "update2", "update3", "update4", "delete"})
+    drop += std::string("DROP TRIGGER rtree_triangles_geom_") + trigger + ";";
+  ASSERT_EQ(sqlite3_exec(db, (drop + "DROP TABLE rtree_triangles_geom;").c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  std::string script;
+  for (int i = 1; i <= 50; ++i) {
+    script += "remove " + std::to_string(i) + "\n";
+    model.erase(std::to_string(i));
+  }
+  Session(site).apply(script, "day.txt", "apply");
+  ASSERT_EQ(sqlite3_open_v2(site.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  auto count = [&](const char* sql) {
+    sqlite3_stmt* s = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql, -1, &s, nullptr), SQLITE_OK);
+    EXPECT_EQ(sqlite3_step(s), SQLITE_ROW);
+    const std::int64_t n = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+    return n;
+  };
+  EXPECT_EQ(count("SELECT count(*) FROM sqlite_master WHERE name LIKE 'rtree_triangles_geom%'"), 0);
+  EXPECT_EQ(count("SELECT count(*) FROM triangles"), std::int64_t(fresh_triangles(model).size()));
+  EXPECT_EQ(count("SELECT count(*) FROM points"), std::int64_t(model.size()));
+  EXPECT_EQ(count("SELECT count(*) FROM rtree_points_geom"), std::int64_t(model.size()));
+  sqlite3_close(db);
+}
+
 TEST(Session, AGeographicSiteKeepsItsFrameForLaterPoints) {
   TempDir dir("lonlat");
   const fs::path site = dir.path / "site.gpkg";

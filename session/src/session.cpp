@@ -580,10 +580,9 @@ EditSummary Session::run_edit(Edit& edit) {
     // an update of the tree cost several times what one pass over the layer
     // does (docs/sessions.md).
     const std::size_t live_points = m.tin.size();
-    const bool reindex_points = edit.write && 4 * points_written >= live_points;
-    const bool reindex_triangles = edit.write && 4 * triangles_written >= 2 * live_points;
-    if (reindex_points) site_.unindex_layer("points");
-    if (reindex_triangles) site_.unindex_layer("triangles");
+    const bool reindex_points = edit.write && 4 * points_written >= live_points && site_.unindex_layer("points");
+    const bool reindex_triangles =
+        edit.write && 4 * triangles_written >= 2 * live_points && site_.unindex_layer("triangles");
 
     // Their rows.
     EditSummary summary;

@@ -550,14 +550,22 @@ void Site::index_layer(const std::string& t) {
   db_.execute(rtree_triggers_sql(t));
 }
 
-void Site::unindex_layer(const std::string& t) {
+bool Site::unindex_layer(const std::string& t) {
+  const std::string r = "rtree_" + t + "_geom";
+  {
+    // A site may have no R-tree on the layer (one made before the index
+    // was, or whose index a GIS dropped): it is left so.
+    Statement exists = db_.prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
+    exists.bind(1, std::string_view(r));
+    if (!exists.step()) return false;
+  }
   // Dropped and made anew rather than emptied: a DELETE of every row of an
   // R-tree rebalances it row by row.
-  const std::string r = "rtree_" + t + "_geom";
   std::string sql;
   for (const char* trigger : {"_insert", "_update1", "_update2", "_update3", "_update4", "_delete"})
     sql += "DROP TRIGGER IF EXISTS " + r + trigger + ";";
   db_.execute(sql + "DROP TABLE " + r + ";" + rtree_table_sql(t));
+  return true;
 }
 
 void Site::touch_contents() {

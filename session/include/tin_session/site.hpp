@@ -191,7 +191,8 @@ class Site {
   // "triangles") drops its R-tree and triggers first, and has them made
   // again from the rows at the end, in the same transaction: one pass over
   // the layer instead of a trigger and a tree update for every row written.
-  void unindex_layer(const std::string& layer);
+  // False, doing nothing, when the layer has no R-tree.
+  bool unindex_layer(const std::string& layer);
   void index_layer(const std::string& layer);
 
   // --- History -------------------------------------------------------------
