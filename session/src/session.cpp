@@ -298,7 +298,7 @@ std::array<VertexId, 3> corners_of(const Triangulation& t, std::size_t slot) {
 // The slots in order, each once. A long script writes most slots many times
 // over: once the list holds an eighth as many as there are slots, a mark a
 // slot puts them in order in one pass, at a cost within a small factor of
-// the list's own (a sort of 10^7 writes took a second).
+// the list's own (the sort took a second of a 10^6-edit script's).
 std::vector<TriangleId> distinct_in_order(std::vector<TriangleId> slots, std::size_t slot_count) {
   if (8 * slots.size() < slot_count) {
     std::sort(slots.begin(), slots.end());
