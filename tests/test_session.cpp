@@ -63,6 +63,7 @@ struct Stored {
   // By fid: min x, max x, min y, max y; as the R-trees hold them, and the rows' own.
   std::map<std::int64_t, std::array<double, 4>> points_indexed, triangles_indexed, points_boxes, triangles_boxes;
   std::vector<std::string> index_checks;  // SQLite's rtreecheck() of each R-tree: "ok" when sound.
+  std::string corners_index;  // The triangles' unique index: its columns, "a,b,c" when whole.
 };
 
 Stored read_stored(const fs::path& path) {
@@ -122,6 +123,14 @@ Stored read_stored(const fs::path& path) {
     stored.index_checks.push_back(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
     sqlite3_finalize(s);
   }
+  sqlite3_prepare_v2(db,
+                     "SELECT group_concat(i.name) FROM pragma_index_list('triangles') AS l, "
+                     "pragma_index_info(l.name) AS i WHERE l.name = 'triangles_corners' AND l.\"unique\"",
+                     -1, &s, nullptr);
+  EXPECT_EQ(sqlite3_step(s), SQLITE_ROW);
+  if (const unsigned char* columns = sqlite3_column_text(s, 0))
+    stored.corners_index = reinterpret_cast<const char*>(columns);
+  sqlite3_finalize(s);
   stored.points_indexed = boxes("SELECT id, minx, maxx, miny, maxy FROM rtree_points_geom");
   stored.triangles_indexed = boxes("SELECT id, minx, maxx, miny, maxy FROM rtree_triangles_geom");
   stored.points_boxes = std::move(expected_points);
@@ -153,6 +162,7 @@ void expect_site_holds(const fs::path& path, const Model& model, const std::stri
   EXPECT_EQ(stored.triangle_rows, stored.triangles.size()) << step << ": a triangle stored twice";
   ASSERT_EQ(stored.triangles, fresh) << step;
   EXPECT_EQ(stored.index_checks, (std::vector<std::string>{"ok", "ok"})) << step;
+  EXPECT_EQ(stored.corners_index, "a,b,c") << step;
   expect_indexed(stored.points_indexed, stored.points_boxes, step + ", points");
   expect_indexed(stored.triangles_indexed, stored.triangles_boxes, step + ", triangles");
 }

@@ -572,8 +572,9 @@ EditSummary Session::run_edit(Edit& edit) {
       }
       points_written += t.before != t.after;
     }
-    std::size_t triangles_written = 0;
-    for (const auto& [t, count] : net) triangles_written += count != 0;
+    std::size_t triangles_removed = 0, triangles_added = 0;
+    for (const auto& [t, count] : net) triangles_removed += count < 0, triangles_added += count > 0;
+    const std::size_t triangles_written = triangles_removed + triangles_added;
     // A layer the edit rewrites a large part of (a quarter of its rows or
     // more: a day's import, a long script) is written without its R-tree,
     // which is made again from the rows at the end: per row, a trigger and
@@ -583,6 +584,11 @@ EditSummary Session::run_edit(Edit& edit) {
     const bool reindex_points = edit.write && 4 * points_written >= live_points && site_.unindex_layer("points");
     const bool reindex_triangles =
         edit.write && 4 * triangles_written >= 2 * live_points && site_.unindex_layer("triangles");
+    // An edit that removes half of the layer's rows or more (about 2n of
+    // them) writes the layer afresh instead: the rows left are fewer than
+    // those deleted, and an insert without the corners' index costs less
+    // than a delete found through it.
+    const bool rewrite_triangles = edit.write && triangles_removed >= live_points;
 
     // Their rows.
     EditSummary summary;
@@ -612,16 +618,20 @@ EditSummary Session::run_edit(Edit& edit) {
       std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
       return f;
     };
-    for (const auto& [t, count] : net)
-      if (count < 0) {
-        ++summary.triangles_removed;
-        if (edit.write) site_.delete_triangle(fids_of(t));
-      }
-    for (const auto& [t, count] : net)
-      if (count > 0) {
-        ++summary.triangles_added;
-        if (edit.write) insert_triangle(t);
-      }
+    summary.triangles_removed = triangles_removed;
+    summary.triangles_added = triangles_added;
+    if (rewrite_triangles) {
+      site_.delete_all_triangles();
+      const Triangulation& t = m.tin.triangulation();
+      for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot)
+        if (const std::array<VertexId, 3> c = corners_of(t, slot); is_finite(c)) insert_triangle(c);
+      site_.index_triangle_corners();
+    } else if (edit.write) {
+      for (const auto& [t, count] : net)
+        if (count < 0) site_.delete_triangle(fids_of(t));
+      for (const auto& [t, count] : net)
+        if (count > 0) insert_triangle(t);
+    }
     if (reindex_points) site_.index_layer("points");
     if (reindex_triangles) site_.index_layer("triangles");
 
@@ -770,12 +780,14 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
       session.site_.begin_edit();
       session.load(false);
       const Triangulation& t = session.memory_->tin.triangulation();
+      session.site_.delete_all_triangles();  // None yet: the index is made after them.
       for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot) {
         const std::array<VertexId, 3> c = corners_of(t, slot);
         if (!is_finite(c)) continue;
         session.insert_triangle(c);
         ++summary.triangles_added;
       }
+      session.site_.index_triangle_corners();
       session.store_slots();
       session.site_.index_layers();
       session.site_.set_state({0, 0, 1});

@@ -485,7 +485,13 @@ void Site::delete_triangle(std::array<std::int64_t, 3> fids) {
       .run();
 }
 
-void Site::delete_all_triangles() { db_.execute("DELETE FROM triangles"); }
+void Site::delete_all_triangles() {
+  db_.execute("DROP INDEX IF EXISTS triangles_corners; DELETE FROM triangles");
+}
+
+void Site::index_triangle_corners() {
+  db_.execute("CREATE UNIQUE INDEX IF NOT EXISTS triangles_corners ON triangles(a, b, c)");
+}
 
 void Site::append_version(const VersionRecord& r, const std::vector<PointChange>& changes) {
   Statement& history = cached(7, "INSERT INTO tin_history VALUES(?, ?, ?, ?, ?, ?, ?, ?)");

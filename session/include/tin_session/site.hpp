@@ -184,7 +184,13 @@ class Site {
   // corners: point fids counter-clockwise with their coordinates.
   void insert_triangle(std::array<std::int64_t, 3> fids, const std::array<Point3, 3>& corners);
   void delete_triangle(std::array<std::int64_t, 3> fids);
+  // A rewrite of the whole triangles layer: every row deleted and the
+  // corners' unique index dropped, so that the rows written next go in
+  // without an index update each; `index_triangle_corners` makes the index
+  // again from them, in one sort. Call `unindex_layer("triangles")` first:
+  // without the R-tree's triggers the delete empties the table in one step.
   void delete_all_triangles();
+  void index_triangle_corners();
   // Fills both layers' R-trees and makes their triggers.
   void index_layers();
   // An edit that rewrites much of a layer (`layer`: "points" or
