@@ -593,6 +593,8 @@ EditSummary Session::run_edit(Edit& edit) {
     // Their rows.
     EditSummary summary;
     std::vector<PointChange> changes;
+    std::vector<Site::PointRow> added_points;
+    std::vector<VertexId> added_vertices;
     for (TouchedPoint& t : touched) {
       if (t.before == t.after) {
         if (t.after) m.set_fid(t.after_vertex, t.before_fid);
@@ -600,7 +602,8 @@ EditSummary Session::run_edit(Edit& edit) {
       }
       if (!t.before) {
         ++summary.added;
-        m.set_fid(t.after_vertex, edit.write ? site_.insert_point(t.id, *t.after) : 0);
+        added_points.push_back({t.id, &*t.after});
+        added_vertices.push_back(t.after_vertex);
       } else if (!t.after) {
         ++summary.removed;
         if (edit.write) site_.delete_point(t.before_fid);
@@ -611,6 +614,9 @@ EditSummary Session::run_edit(Edit& edit) {
       }
       changes.push_back({t.id, t.before, t.after});
     }
+    const std::int64_t first_fid = edit.write ? site_.insert_points(added_points) : 0;
+    for (std::size_t k = 0; k < added_vertices.size(); ++k)
+      m.set_fid(added_vertices[k], edit.write ? first_fid + std::int64_t(k) : 0);
 
     auto fids_of = [&](const std::array<VertexId, 3>& t) {
       std::array<std::int64_t, 3> f{m.fid_of_vertex[t[0].value()], m.fid_of_vertex[t[1].value()],
@@ -622,15 +628,17 @@ EditSummary Session::run_edit(Edit& edit) {
     summary.triangles_added = triangles_added;
     if (rewrite_triangles) {
       site_.delete_all_triangles();
-      const Triangulation& t = m.tin.triangulation();
-      for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot)
-        if (const std::array<VertexId, 3> c = corners_of(t, slot); is_finite(c)) insert_triangle(c);
+      insert_triangles(m.tin.triangulation().finite_triangles());
       site_.index_triangle_corners();
     } else if (edit.write) {
+      std::vector<std::array<VertexId, 3>> added;
+      added.reserve(triangles_added);
       for (const auto& [t, count] : net)
-        if (count < 0) site_.delete_triangle(fids_of(t));
-      for (const auto& [t, count] : net)
-        if (count > 0) insert_triangle(t);
+        if (count < 0)
+          site_.delete_triangle(fids_of(t));
+        else if (count > 0)
+          added.push_back(t);
+      insert_triangles(added);
     }
     if (reindex_points) site_.index_layer("points");
     if (reindex_triangles) site_.index_layer("triangles");
@@ -674,22 +682,28 @@ EditSummary Session::run_edit(Edit& edit) {
   }
 }
 
-// Writes the finite triangle (vertex handles, counter-clockwise) to the
-// triangles layer, its corners rotated so that the smallest fid leads.
-void Session::insert_triangle(const std::array<VertexId, 3>& t) {
+// Writes the finite triangles (vertex handles, counter-clockwise) to the
+// triangles layer, each one's corners rotated so that the smallest fid
+// leads; a few thousand rows at a time.
+void Session::insert_triangles(std::span<const std::array<VertexId, 3>> triangles) {
   const Memory& m = *memory_;
-  int lead = 0;
-  for (int k = 1; k < 3; ++k)
-    if (m.fid_of_vertex[t[k].value()] < m.fid_of_vertex[t[lead].value()]) lead = k;
-  std::array<Point3, 3> corners;
-  std::array<std::int64_t, 3> fids;
-  for (int k = 0; k < 3; ++k) {
-    const VertexId v = t[(lead + k) % 3];
-    const PointState& p = m.state(v);
-    corners[k] = {p.x, p.y, p.z};
-    fids[k] = m.fid_of_vertex[v.value()];
+  constexpr std::size_t kRowsAtATime = 4096;
+  std::vector<Site::TriangleRow> rows;
+  rows.reserve(std::min(triangles.size(), kRowsAtATime));
+  for (const std::array<VertexId, 3>& t : triangles) {
+    int lead = 0;
+    for (int k = 1; k < 3; ++k)
+      if (m.fid_of_vertex[t[k].value()] < m.fid_of_vertex[t[lead].value()]) lead = k;
+    Site::TriangleRow& row = rows.emplace_back();
+    for (int k = 0; k < 3; ++k) {
+      const VertexId v = t[(lead + k) % 3];
+      const PointState& p = m.state(v);
+      row.corners[k] = {p.x, p.y, p.z};
+      row.fids[k] = m.fid_of_vertex[v.value()];
+    }
+    if (rows.size() == kRowsAtATime) site_.insert_triangles(rows), rows.clear();
   }
-  site_.insert_triangle(fids, corners);
+  site_.insert_triangles(rows);
 }
 
 // --- Creating ----------------------------------------------------------------
@@ -753,6 +767,16 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
       };
       std::unordered_map<std::pair<double, double>, std::size_t, Bits> first_at;
       first_at.reserve(points.size());
+      // Written a few thousand at a time.
+      constexpr std::size_t kRowsAtATime = 4096;
+      std::vector<PointState> states;
+      std::vector<Site::PointRow> rows;
+      states.reserve(kRowsAtATime);
+      rows.reserve(kRowsAtATime);
+      auto write_rows = [&] {
+        site.insert_points(rows);
+        states.clear(), rows.clear();
+      };
       for (std::size_t i = 0; i < points.size(); ++i) {
         const auto [it, fresh] = first_at.emplace(std::pair(working.x[i], working.y[i]), i);
         if (!fresh) {
@@ -761,9 +785,12 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
                                      std::to_string(points.source_line[it->second]) + "): left out");
           continue;
         }
-        site.insert_point(ids[i], {points.x[i], points.y[i], points.z[i], working.x[i], working.y[i],
-                                   points.has_descriptions() ? std::string(points.description[i]) : std::string()});
+        states.push_back({points.x[i], points.y[i], points.z[i], working.x[i], working.y[i],
+                          points.has_descriptions() ? std::string(points.description[i]) : std::string()});
+        rows.push_back({ids[i], &states.back()});
+        if (rows.size() == kRowsAtATime) write_rows();
       }
+      write_rows();
       summary.added = points.size() - summary.warnings.size();
       VersionRecord record;
       record.version = 0;
@@ -781,12 +808,9 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
       session.load(false);
       const Triangulation& t = session.memory_->tin.triangulation();
       session.site_.delete_all_triangles();  // None yet: the index is made after them.
-      for (std::size_t slot = 0; slot < t.triangle_slot_count(); ++slot) {
-        const std::array<VertexId, 3> c = corners_of(t, slot);
-        if (!is_finite(c)) continue;
-        session.insert_triangle(c);
-        ++summary.triangles_added;
-      }
+      const std::vector<std::array<VertexId, 3>> triangles = t.finite_triangles();
+      session.insert_triangles(triangles);
+      summary.triangles_added = triangles.size();
       session.site_.index_triangle_corners();
       session.store_slots();
       session.site_.index_layers();

@@ -228,7 +228,7 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
               }(),
               path),
           Database::Mode::read_write, wait_for_lock ? kWaitTimeoutMs : kBusyTimeoutMs) {
-  statements_.resize(24);
+  statements_.resize(25);
   register_geometry_functions(db_.handle());
   db_.execute("PRAGMA synchronous = FULL");  // Before an upgrade commits too.
   check_layout();
@@ -443,16 +443,50 @@ void Site::write_slot_page(SlotKind kind, std::uint32_t page, std::span<const st
   cached(20, "INSERT OR REPLACE INTO tin_slots VALUES(?, ?)").bind(1, slot_page_id(kind, page)).bind_blob(2, data).run();
 }
 
-std::int64_t Site::insert_point(const std::string& id, const PointState& p) {
-  cached(2, "INSERT INTO points(geom, point_id, elevation, description, work_x, work_y) VALUES(?, ?, ?, ?, ?, ?)")
-      .bind_blob(1, point_blob({p.x, p.y, p.z}, srs_id_))
-      .bind(2, std::string_view(id))
-      .bind(3, p.z)
-      .bind(4, std::string_view(p.description))
-      .bind(5, p.work_x)
-      .bind(6, p.work_y)
-      .run();
-  return db_.last_insert_rowid();
+std::int64_t Site::insert_points(std::span<const PointRow> rows) {
+  // The fids are given, not left to AUTOINCREMENT, so that many rows can go
+  // in one statement (see insert_triangles) and each still know its fid:
+  // the next is past every fid the layer ever had, as AUTOINCREMENT's is.
+  Statement& next = cached(23,
+                           "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = 'points'), 0), "
+                           "coalesce((SELECT max(fid) FROM points), 0)) + 1");
+  next.step();
+  const std::int64_t first = next.integer(0);
+  next.reset();
+  constexpr std::size_t kRowsAStatement = 32;
+  constexpr int kColumns = 7;
+  auto bind_row = [&](Statement& s, int at, std::int64_t fid, const PointRow& row) {
+    const PointState& p = *row.point;
+    s.bind(at, fid)
+        .bind_blob(at + 1, point_blob({p.x, p.y, p.z}, srs_id_))
+        .bind(at + 2, row.id)
+        .bind(at + 3, p.z)
+        .bind(at + 4, std::string_view(p.description))
+        .bind(at + 5, p.work_x)
+        .bind(at + 6, p.work_y);
+  };
+  std::size_t done = 0;
+  if (rows.size() >= kRowsAStatement) {
+    static const std::string many = [] {
+      std::string sql =
+          "INSERT INTO points(fid, geom, point_id, elevation, description, work_x, work_y) VALUES(?, ?, ?, ?, ?, ?, ?)";
+      for (std::size_t k = 1; k < kRowsAStatement; ++k) sql += ", (?, ?, ?, ?, ?, ?, ?)";
+      return sql;
+    }();
+    Statement& s = cached(24, many.c_str());
+    for (; done + kRowsAStatement <= rows.size(); done += kRowsAStatement) {
+      for (std::size_t k = 0; k < kRowsAStatement; ++k)
+        bind_row(s, int(kColumns * k + 1), first + std::int64_t(done + k), rows[done + k]);
+      s.run();
+    }
+  }
+  Statement& one = cached(
+      2, "INSERT INTO points(fid, geom, point_id, elevation, description, work_x, work_y) VALUES(?, ?, ?, ?, ?, ?, ?)");
+  for (; done < rows.size(); ++done) {
+    bind_row(one, 1, first + std::int64_t(done), rows[done]);
+    one.run();
+  }
+  return first;
 }
 
 void Site::update_point(std::int64_t fid, const PointState& p) {
@@ -468,13 +502,35 @@ void Site::update_point(std::int64_t fid, const PointState& p) {
 
 void Site::delete_point(std::int64_t fid) { cached(4, "DELETE FROM points WHERE fid = ?").bind(1, fid).run(); }
 
-void Site::insert_triangle(std::array<std::int64_t, 3> fids, const std::array<Point3, 3>& corners) {
-  cached(5, "INSERT INTO triangles(geom, a, b, c) VALUES(?, ?, ?, ?)")
-      .bind_blob(1, triangle_blob(corners, srs_id_))
-      .bind(2, fids[0])
-      .bind(3, fids[1])
-      .bind(4, fids[2])
-      .run();
+void Site::insert_triangles(std::span<const TriangleRow> rows) {
+  // Many rows a statement: a statement on a table with AUTOINCREMENT reads
+  // and writes its sqlite_sequence row once, whatever its rows, and its
+  // start and end cost about what a row does.
+  constexpr std::size_t kRowsAStatement = 64;
+  auto bind_row = [&](Statement& s, int first, const TriangleRow& row) {
+    s.bind_blob(first, triangle_blob(row.corners, srs_id_))
+        .bind(first + 1, row.fids[0])
+        .bind(first + 2, row.fids[1])
+        .bind(first + 3, row.fids[2]);
+  };
+  std::size_t done = 0;
+  if (rows.size() >= kRowsAStatement) {
+    static const std::string many = [] {
+      std::string sql = "INSERT INTO triangles(geom, a, b, c) VALUES(?, ?, ?, ?)";
+      for (std::size_t k = 1; k < kRowsAStatement; ++k) sql += ", (?, ?, ?, ?)";
+      return sql;
+    }();
+    Statement& s = cached(22, many.c_str());
+    for (; done + kRowsAStatement <= rows.size(); done += kRowsAStatement) {
+      for (std::size_t k = 0; k < kRowsAStatement; ++k) bind_row(s, int(4 * k + 1), rows[done + k]);
+      s.run();
+    }
+  }
+  Statement& one = cached(5, "INSERT INTO triangles(geom, a, b, c) VALUES(?, ?, ?, ?)");
+  for (; done < rows.size(); ++done) {
+    bind_row(one, 1, rows[done]);
+    one.run();
+  }
 }
 
 void Site::delete_triangle(std::array<std::int64_t, 3> fids) {

@@ -34,10 +34,12 @@
 //   PATH: cannot disable version V: point 'ID' was changed by a later version
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -140,7 +142,7 @@ class Session {
   void ensure_loaded(bool journal = false);
   void move_to(std::uint64_t target, Edit& edit);
   void store_slots();
-  void insert_triangle(const std::array<VertexId, 3>& triangle);
+  void insert_triangles(std::span<const std::array<VertexId, 3>> triangles);
 
   std::filesystem::path path_;
   Site site_;

@@ -56,6 +56,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -178,11 +179,22 @@ class Site {
   void delete_slot_pages();  // All of them, before the slots are written afresh.
 
   // --- The layers ----------------------------------------------------------
-  std::int64_t insert_point(const std::string& id, const PointState& point);
+  // Rows of new points; the first gets the layer's next fid, the others
+  // the fids after it in turn (returned: the first).
+  struct PointRow {
+    std::string_view id;
+    const PointState* point;
+  };
+  std::int64_t insert_points(std::span<const PointRow> rows);
   void update_point(std::int64_t fid, const PointState& point);
   void delete_point(std::int64_t fid);
-  // corners: point fids counter-clockwise with their coordinates.
-  void insert_triangle(std::array<std::int64_t, 3> fids, const std::array<Point3, 3>& corners);
+  // A triangle row: its corners' point fids counter-clockwise, the smallest
+  // first, with their coordinates.
+  struct TriangleRow {
+    std::array<std::int64_t, 3> fids;
+    std::array<Point3, 3> corners;
+  };
+  void insert_triangles(std::span<const TriangleRow> rows);
   void delete_triangle(std::array<std::int64_t, 3> fids);
   // A rewrite of the whole triangles layer: every row deleted and the
   // corners' unique index dropped, so that the rows written next go in
