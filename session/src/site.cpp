@@ -604,10 +604,17 @@ void Site::index_layers() {
 }
 
 void Site::index_layer(const std::string& t) {
+  // The rows the triggers would index, each blob's envelope read once (the
+  // four ST_ functions would read it four times); a blob without one could
+  // not be indexed by the triggers either.
   std::vector<RtreeBox> boxes;
-  Statement read = db_.prepare("SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), ST_MaxY(geom) FROM " + t +
-                               " WHERE geom NOT NULL AND NOT ST_IsEmpty(geom)");
-  while (read.step()) boxes.push_back({read.integer(0), read.real(1), read.real(2), read.real(3), read.real(4)});
+  Statement read = db_.prepare("SELECT fid, geom FROM " + t + " WHERE geom NOT NULL");
+  while (read.step()) {
+    const std::span<const std::uint8_t> blob = read.blob(1);
+    if (blob_is_empty(blob)) continue;
+    if (const std::optional<std::array<double, 4>> e = blob_envelope(blob))
+      boxes.push_back({read.integer(0), (*e)[0], (*e)[1], (*e)[2], (*e)[3]});
+  }
   bulk_load_rtree(db_, "rtree_" + t + "_geom", std::move(boxes));
   db_.execute(rtree_triggers_sql(t));
 }
