@@ -756,6 +756,15 @@ TEST(Site, ACreateIgnoresTheWalOfADeletedSite) {
   fs::remove(site);
   fs::copy_file(saved, wal);  // What `rm site.gpkg` leaves when a session was killed.
   Session::create(site, {&points, "p.txt", std::nullopt, "create"});
+  // Made with a rollback journal, the site is left in WAL mode (bytes 18
+  // and 19 of the header: 2).
+  {
+    std::ifstream in(site, std::ios::binary);
+    char header[20];
+    in.read(header, sizeof header);
+    EXPECT_EQ(header[18], 2);
+    EXPECT_EQ(header[19], 2);
+  }
   Session s(site);
   s.add({"new", 0.25, 0.75, 1, std::nullopt}, "add");
   model["new"] = {0.25, 0.75, 1};

@@ -750,7 +750,9 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
   const std::filesystem::path temporary = path.string() + ".creating";
   // A -wal or -shm file without its database is what a deleted site leaves
   // behind; SQLite cannot tell it belongs to no database and would replay
-  // it into the new one, so it goes (the temporary's likewise).
+  // it into the new one, so it goes (the temporary's likewise). A rollback
+  // journal (the temporary is written with one) SQLite drops itself when
+  // its database is empty, as a new one is.
   for (const std::filesystem::path& stale : {temporary, path})
     for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(stale.string() + suffix);
   std::filesystem::remove(temporary);
@@ -816,13 +818,13 @@ EditSummary Session::create(const std::filesystem::path& path, const CreateReque
       session.site_.index_layers();
       session.site_.set_state({0, 0, 1});
       session.site_.commit();
+      session.site_.log_ahead();
     }
     std::filesystem::rename(temporary, path);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
-    std::filesystem::remove(temporary.string() + "-wal", ignored);
-    std::filesystem::remove(temporary.string() + "-shm", ignored);
+    for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(temporary.string() + suffix, ignored);
     throw;
   }
   return summary;

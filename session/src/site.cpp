@@ -176,8 +176,12 @@ void Site::create(const std::filesystem::path& path, const SiteCrs& crs, const s
     throw SiteError(SiteError::Kind::bad_file, path.string() + ": the site exists already");
   Database db(path, Database::Mode::create, kBusyTimeoutMs);
   register_geometry_functions(db.handle());
+  // Made with a rollback journal, which a new file's pages do not go to:
+  // each page is written once, where the WAL writes it twice (the log, then
+  // the checkpoint). The creator switches the finished file to the WAL
+  // (log_ahead), the mode every site is used in.
   db.execute("PRAGMA application_id = " + std::to_string(kApplicationIdGpkg) +
-             "; PRAGMA user_version = " + std::to_string(kGeoPackageVersion) + "; PRAGMA journal_mode = WAL");
+             "; PRAGMA user_version = " + std::to_string(kGeoPackageVersion));
   db.execute("BEGIN IMMEDIATE");
   db.execute(kSchema);
   db.execute(kSlotSchema);
@@ -242,6 +246,12 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
   // points took 54 s so, 31 s with these (docs/sessions.md). The cache takes
   // memory only for the pages an edit uses.
   db_.execute("PRAGMA cache_size = -262144; PRAGMA temp_store = MEMORY");
+}
+
+void Site::log_ahead() {
+  Statement mode = db_.prepare("PRAGMA journal_mode = WAL");
+  if (!mode.step() || mode.text(0) != "wal")
+    throw SiteError(SiteError::Kind::bad_file, name() + ": cannot switch the site to SQLite's write-ahead log");
 }
 
 void Site::check_layout() {

@@ -131,7 +131,10 @@ class Site {
   // layers' R-trees are filled, and their triggers made, by index_layers(),
   // which the creator calls once it has written the first points and
   // triangles (in the same transaction).
+  // The file is in rollback-journal mode until the creator, done writing
+  // it, calls log_ahead() (outside a transaction).
   static void create(const std::filesystem::path& path, const SiteCrs& crs, const std::string& frame_text);
+  void log_ahead();
   // Opens an existing site, checking that it is one of this layout. A site
   // of layout 1 is upgraded first: copied to upgrade_backup(path) (which
   // must not exist), then given the slot tables in one transaction; its TIN
