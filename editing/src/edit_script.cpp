@@ -115,8 +115,8 @@ ScriptCounts apply_edit_script(EditableTin& tin, const std::vector<EditCommand>&
       case EditCommand::Kind::add:
       case EditCommand::Kind::move: {
         const bool add = command.kind == EditCommand::Kind::add;
-        if (add && !tin.vertex_of(command.id).is_none()) fail("duplicate id '" + command.id + "'");
-        if (!add && tin.vertex_of(command.id).is_none()) fail("unknown id '" + command.id + "'");
+        // The key is checked by the edit itself, first: a look-up by key is
+        // a cache miss or two, and a site's a question to its file.
         const KeyedPoint point{command.id, {command.x, command.y}, command.z, row_of ? row_of(command) : command.line};
         const EditResult r = add ? tin.add(point) : tin.move(point);
         if (r.status == EditStatus::key_exists) fail("duplicate id '" + command.id + "'");

@@ -138,22 +138,11 @@ void bulk_load_rtree(Database& db, const std::string& table, std::vector<RtreeBo
     write_node.bind(1, number_of(place)).bind_blob(2, data).run();
   }
   std::sort(leaf_of_box.begin(), leaf_of_box.end());
-  // Many rows a statement: a statement's start and end cost about what
-  // one of these small rows does.
   constexpr std::size_t kRowsAStatement = 64;
-  std::size_t done = 0;
-  if (leaf_of_box.size() >= kRowsAStatement) {
-    std::string sql = "INSERT INTO " + table + "_rowid(rowid, nodeno) VALUES(?, ?)";
-    for (std::size_t k = 1; k < kRowsAStatement; ++k) sql += ", (?, ?)";
-    Statement many = db.prepare(sql);
-    for (; done + kRowsAStatement <= leaf_of_box.size(); done += kRowsAStatement) {
-      for (std::size_t k = 0; k < kRowsAStatement; ++k)
-        many.bind(int(2 * k + 1), leaf_of_box[done + k].first).bind(int(2 * k + 2), leaf_of_box[done + k].second);
-      many.run();
-    }
-  }
-  for (; done < leaf_of_box.size(); ++done)
-    write_rowid.bind(1, leaf_of_box[done].first).bind(2, leaf_of_box[done].second).run();
+  Statement many = db.prepare("INSERT INTO " + table + "_rowid(rowid, nodeno) VALUES" + placeholder_rows(2, kRowsAStatement));
+  run_rows(many, kRowsAStatement, write_rowid, 2, leaf_of_box.size(), [&](Statement& s, int at, std::size_t k) {
+    s.bind(at, leaf_of_box[k].first).bind(at + 1, leaf_of_box[k].second);
+  });
 }
 
 }  // namespace tin::session

@@ -508,7 +508,7 @@ EditSummary Session::run_edit(Edit& edit) {
 
     // The points the commands touch, as they are before.
     std::vector<TouchedPoint> touched;
-    std::unordered_map<std::string, std::size_t> touched_index;
+    std::unordered_map<std::string_view, std::size_t> touched_index;  // Into the commands, which stay.
     touched_index.reserve(edit.commands.size());
     for (const EditCommand& c : edit.commands)
       if (touched_index.emplace(c.id, touched.size()).second) {
@@ -595,6 +595,7 @@ EditSummary Session::run_edit(Edit& edit) {
     std::vector<PointChange> changes;
     std::vector<Site::PointRow> added_points;
     std::vector<VertexId> added_vertices;
+    std::vector<std::int64_t> removed_fids;
     for (TouchedPoint& t : touched) {
       if (t.before == t.after) {
         if (t.after) m.set_fid(t.after_vertex, t.before_fid);
@@ -606,7 +607,7 @@ EditSummary Session::run_edit(Edit& edit) {
         added_vertices.push_back(t.after_vertex);
       } else if (!t.after) {
         ++summary.removed;
-        if (edit.write) site_.delete_point(t.before_fid);
+        removed_fids.push_back(t.before_fid);
       } else {
         ++summary.moved;
         m.set_fid(t.after_vertex, t.before_fid);
@@ -614,6 +615,7 @@ EditSummary Session::run_edit(Edit& edit) {
       }
       changes.push_back({t.id, t.before, t.after});
     }
+    if (edit.write) site_.delete_points(removed_fids);
     const std::int64_t first_fid = edit.write ? site_.insert_points(added_points) : 0;
     for (std::size_t k = 0; k < added_vertices.size(); ++k)
       m.set_fid(added_vertices[k], edit.write ? first_fid + std::int64_t(k) : 0);

@@ -232,7 +232,7 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
               }(),
               path),
           Database::Mode::read_write, wait_for_lock ? kWaitTimeoutMs : kBusyTimeoutMs) {
-  statements_.resize(25);
+  statements_.resize(27);
   register_geometry_functions(db_.handle());
   db_.execute("PRAGMA synchronous = FULL");  // Before an upgrade commits too.
   check_layout();
@@ -455,8 +455,8 @@ void Site::write_slot_page(SlotKind kind, std::uint32_t page, std::span<const st
 
 std::int64_t Site::insert_points(std::span<const PointRow> rows) {
   // The fids are given, not left to AUTOINCREMENT, so that many rows can go
-  // in one statement (see insert_triangles) and each still know its fid:
-  // the next is past every fid the layer ever had, as AUTOINCREMENT's is.
+  // in one statement and each still know its fid: the next is past every
+  // fid the layer ever had, as AUTOINCREMENT's is.
   Statement& next = cached(23,
                            "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = 'points'), 0), "
                            "coalesce((SELECT max(fid) FROM points), 0)) + 1");
@@ -465,37 +465,20 @@ std::int64_t Site::insert_points(std::span<const PointRow> rows) {
   next.reset();
   constexpr std::size_t kRowsAStatement = 32;
   constexpr int kColumns = 7;
-  auto bind_row = [&](Statement& s, int at, std::int64_t fid, const PointRow& row) {
-    const PointState& p = *row.point;
-    s.bind(at, fid)
-        .bind_blob(at + 1, point_blob({p.x, p.y, p.z}, srs_id_))
-        .bind(at + 2, row.id)
-        .bind(at + 3, p.z)
-        .bind(at + 4, std::string_view(p.description))
-        .bind(at + 5, p.work_x)
-        .bind(at + 6, p.work_y);
-  };
-  std::size_t done = 0;
-  if (rows.size() >= kRowsAStatement) {
-    static const std::string many = [] {
-      std::string sql =
-          "INSERT INTO points(fid, geom, point_id, elevation, description, work_x, work_y) VALUES(?, ?, ?, ?, ?, ?, ?)";
-      for (std::size_t k = 1; k < kRowsAStatement; ++k) sql += ", (?, ?, ?, ?, ?, ?, ?)";
-      return sql;
-    }();
-    Statement& s = cached(24, many.c_str());
-    for (; done + kRowsAStatement <= rows.size(); done += kRowsAStatement) {
-      for (std::size_t k = 0; k < kRowsAStatement; ++k)
-        bind_row(s, int(kColumns * k + 1), first + std::int64_t(done + k), rows[done + k]);
-      s.run();
-    }
-  }
-  Statement& one = cached(
-      2, "INSERT INTO points(fid, geom, point_id, elevation, description, work_x, work_y) VALUES(?, ?, ?, ?, ?, ?, ?)");
-  for (; done < rows.size(); ++done) {
-    bind_row(one, 1, first + std::int64_t(done), rows[done]);
-    one.run();
-  }
+  static const std::string insert = "INSERT INTO points(fid, geom, point_id, elevation, description, work_x, work_y) VALUES";
+  static const std::string many = insert + placeholder_rows(kColumns, kRowsAStatement);
+  static const std::string one = insert + placeholder_rows(kColumns, 1);
+  run_rows(cached(24, many.c_str()), kRowsAStatement, cached(2, one.c_str()), kColumns, rows.size(),
+           [&](Statement& s, int at, std::size_t k) {
+             const PointState& p = *rows[k].point;
+             s.bind(at, first + std::int64_t(k))
+                 .bind_blob(at + 1, point_blob({p.x, p.y, p.z}, srs_id_))
+                 .bind(at + 2, rows[k].id)
+                 .bind(at + 3, p.z)
+                 .bind(at + 4, std::string_view(p.description))
+                 .bind(at + 5, p.work_x)
+                 .bind(at + 6, p.work_y);
+           });
   return first;
 }
 
@@ -510,37 +493,24 @@ void Site::update_point(std::int64_t fid, const PointState& p) {
       .run();
 }
 
-void Site::delete_point(std::int64_t fid) { cached(4, "DELETE FROM points WHERE fid = ?").bind(1, fid).run(); }
+void Site::delete_points(std::span<const std::int64_t> fids) {
+  constexpr std::size_t kRowsAStatement = 64;
+  static const std::string many = "DELETE FROM points WHERE fid IN " + in_list(kRowsAStatement);
+  run_rows(cached(25, many.c_str()), kRowsAStatement, cached(4, "DELETE FROM points WHERE fid = ?"), 1, fids.size(),
+           [&](Statement& s, int at, std::size_t k) { s.bind(at, fids[k]); });
+}
 
 void Site::insert_triangles(std::span<const TriangleRow> rows) {
-  // Many rows a statement: a statement on a table with AUTOINCREMENT reads
-  // and writes its sqlite_sequence row once, whatever its rows, and its
-  // start and end cost about what a row does.
   constexpr std::size_t kRowsAStatement = 64;
-  auto bind_row = [&](Statement& s, int first, const TriangleRow& row) {
-    s.bind_blob(first, triangle_blob(row.corners, srs_id_))
-        .bind(first + 1, row.fids[0])
-        .bind(first + 2, row.fids[1])
-        .bind(first + 3, row.fids[2]);
-  };
-  std::size_t done = 0;
-  if (rows.size() >= kRowsAStatement) {
-    static const std::string many = [] {
-      std::string sql = "INSERT INTO triangles(geom, a, b, c) VALUES(?, ?, ?, ?)";
-      for (std::size_t k = 1; k < kRowsAStatement; ++k) sql += ", (?, ?, ?, ?)";
-      return sql;
-    }();
-    Statement& s = cached(22, many.c_str());
-    for (; done + kRowsAStatement <= rows.size(); done += kRowsAStatement) {
-      for (std::size_t k = 0; k < kRowsAStatement; ++k) bind_row(s, int(4 * k + 1), rows[done + k]);
-      s.run();
-    }
-  }
-  Statement& one = cached(5, "INSERT INTO triangles(geom, a, b, c) VALUES(?, ?, ?, ?)");
-  for (; done < rows.size(); ++done) {
-    bind_row(one, 1, rows[done]);
-    one.run();
-  }
+  constexpr int kColumns = 4;
+  static const std::string many = "INSERT INTO triangles(geom, a, b, c) VALUES" + placeholder_rows(kColumns, kRowsAStatement);
+  run_rows(cached(22, many.c_str()), kRowsAStatement, cached(5, "INSERT INTO triangles(geom, a, b, c) VALUES(?, ?, ?, ?)"),
+           kColumns, rows.size(), [&](Statement& s, int at, std::size_t k) {
+             s.bind_blob(at, triangle_blob(rows[k].corners, srs_id_))
+                 .bind(at + 1, rows[k].fids[0])
+                 .bind(at + 2, rows[k].fids[1])
+                 .bind(at + 3, rows[k].fids[2]);
+           });
 }
 
 void Site::delete_triangle(std::array<std::int64_t, 3> fids) {
@@ -570,13 +540,16 @@ void Site::append_version(const VersionRecord& r, const std::vector<PointChange>
   else
     history.bind_null(5);
   history.bind(6, std::int64_t(r.added)).bind(7, std::int64_t(r.removed)).bind(8, std::int64_t(r.moved)).run();
-  Statement& change = cached(8, "INSERT INTO tin_changes VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  for (std::size_t k = 0; k < changes.size(); ++k) {
-    change.bind(1, std::int64_t(r.version)).bind(2, std::int64_t(k)).bind(3, std::string_view(changes[k].id));
-    bind_state(change, 4, changes[k].before);
-    bind_state(change, 10, changes[k].after);
-    change.run();
-  }
+  constexpr std::size_t kRowsAStatement = 32;
+  constexpr int kColumns = 15;
+  static const std::string many = "INSERT INTO tin_changes VALUES" + placeholder_rows(kColumns, kRowsAStatement);
+  static const std::string one = "INSERT INTO tin_changes VALUES" + placeholder_rows(kColumns, 1);
+  run_rows(cached(26, many.c_str()), kRowsAStatement, cached(8, one.c_str()), kColumns, changes.size(),
+           [&](Statement& s, int at, std::size_t k) {
+             s.bind(at, std::int64_t(r.version)).bind(at + 1, std::int64_t(k)).bind(at + 2, std::string_view(changes[k].id));
+             bind_state(s, at + 3, changes[k].before);
+             bind_state(s, at + 9, changes[k].after);
+           });
 }
 
 std::vector<VersionRecord> Site::versions() {

@@ -103,4 +103,20 @@ std::span<const std::uint8_t> Statement::blob(int column) const {
   return {data, static_cast<std::size_t>(sqlite3_column_bytes(statement_, column))};
 }
 
+std::string placeholder_rows(int columns, std::size_t rows) {
+  std::string row = "(";
+  for (int c = 0; c < columns; ++c) row += c == 0 ? "?" : ", ?";
+  row += ")";
+  std::string out;
+  out.reserve(rows * (row.size() + 2));
+  for (std::size_t r = 0; r < rows; ++r) out += r == 0 ? row : ", " + row;
+  return out;
+}
+
+std::string in_list(std::size_t count) {
+  std::string out = "(";
+  for (std::size_t k = 0; k < count; ++k) out += k == 0 ? "?" : ", ?";
+  return out + ")";
+}
+
 }  // namespace tin::session

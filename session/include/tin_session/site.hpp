@@ -190,7 +190,7 @@ class Site {
   };
   std::int64_t insert_points(std::span<const PointRow> rows);
   void update_point(std::int64_t fid, const PointState& point);
-  void delete_point(std::int64_t fid);
+  void delete_points(std::span<const std::int64_t> fids);
   // A triangle row: its corners' point fids counter-clockwise, the smallest
   // first, with their coordinates.
   struct TriangleRow {

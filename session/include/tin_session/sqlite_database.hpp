@@ -3,6 +3,7 @@
 // GeoPackage layout is here (site.hpp).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -75,5 +76,32 @@ class Statement {
   Database* db_;
   sqlite3_stmt* statement_;
 };
+
+// Writing many rows: a statement's start and end cost about what a small
+// row does (and one on an AUTOINCREMENT table reads and writes its
+// sqlite_sequence row once, whatever its rows), so rows go `group` to a
+// statement.
+//
+// "(?, ?, ?), (?, ?, ?)": the placeholders of `rows` rows of `columns`
+// values, for `INSERT ... VALUES`.
+std::string placeholder_rows(int columns, std::size_t rows);
+// "(?, ?, ?)": an IN list of `count` parameters.
+std::string in_list(std::size_t count);
+
+// Binds and runs `count` rows, `group` rows a statement through `many`
+// (made with placeholder_rows(columns, group)) and the rest one by one
+// through `one`. bind(statement, first parameter, row) binds one row.
+template <class BindRow>
+void run_rows(Statement& many, std::size_t group, Statement& one, int columns, std::size_t count, BindRow bind) {
+  std::size_t done = 0;
+  for (; count >= group && done + group <= count; done += group) {
+    for (std::size_t k = 0; k < group; ++k) bind(many, int(k) * columns + 1, done + k);
+    many.run();
+  }
+  for (; done < count; ++done) {
+    bind(one, 1, done);
+    one.run();
+  }
+}
 
 }  // namespace tin::session
