@@ -584,11 +584,13 @@ EditSummary Session::run_edit(Edit& edit) {
     const bool reindex_points = edit.write && 4 * points_written >= live_points && site_.unindex_layer("points");
     const bool reindex_triangles =
         edit.write && 4 * triangles_written >= 2 * live_points && site_.unindex_layer("triangles");
-    // An edit that removes half of the layer's rows or more (about 2n of
-    // them) writes the layer afresh instead: the rows left are fewer than
-    // those deleted, and an insert without the corners' index costs less
-    // than a delete found through it.
-    const bool rewrite_triangles = edit.write && triangles_removed >= live_points;
+    // An edit that removes a quarter of the layer's rows or more (of about
+    // 2n) writes the layer afresh instead: an insert many a statement
+    // without the corners' index costs far less than a delete found
+    // through it and an insert that updates it. An import of 10^5 points
+    // into 10^5 (150 044 of 2·10^5 rows removed) took 4.6-5.3 s so,
+    // 5.6-7.4 s row by row; of 10^4 (30 000 removed), afresh was no faster.
+    const bool rewrite_triangles = edit.write && 2 * triangles_removed >= live_points;
 
     // Their rows.
     EditSummary summary;
