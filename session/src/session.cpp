@@ -510,14 +510,17 @@ EditSummary Session::run_edit(Edit& edit) {
     std::vector<TouchedPoint> touched;
     std::unordered_map<std::string_view, std::size_t> touched_index;  // Into the commands, which stay.
     touched_index.reserve(edit.commands.size());
-    for (const EditCommand& c : edit.commands)
-      if (touched_index.emplace(c.id, touched.size()).second) {
-        TouchedPoint t;
-        t.id = c.id;
-        const VertexId v = m.tin.vertex_of(c.id);
-        if (!v.is_none()) t.before = m.state(v), t.before_fid = m.fid_of_vertex[v.value()];
-        touched.push_back(std::move(t));
-      }
+    constexpr std::size_t kKeysAhead = 16;  // The look-ups' misses overlap (EditableTin::prefetch_key).
+    for (std::size_t k = 0; k < edit.commands.size(); ++k) {
+      if (k + kKeysAhead < edit.commands.size()) m.tin.prefetch_key(edit.commands[k + kKeysAhead].id);
+      const EditCommand& c = edit.commands[k];
+      if (!touched_index.emplace(c.id, touched.size()).second) continue;
+      TouchedPoint t;
+      t.id = c.id;
+      const VertexId v = m.tin.vertex_of(c.id);
+      if (!v.is_none()) t.before = m.state(v), t.before_fid = m.fid_of_vertex[v.value()];
+      touched.push_back(std::move(t));
+    }
     const std::size_t first_new_vertex = m.tin.triangulation().vertex_slot_count();
     // The finite triangles, net, from the slots the edit wrote: a slot's
     // stored corners died, its corners now were made (a triangle made and
@@ -563,7 +566,9 @@ EditSummary Session::run_edit(Edit& edit) {
 
     // The points after.
     std::size_t points_written = 0;
-    for (TouchedPoint& t : touched) {
+    for (std::size_t k = 0; k < touched.size(); ++k) {
+      if (k + kKeysAhead < touched.size()) m.tin.prefetch_key(touched[k + kKeysAhead].id);
+      TouchedPoint& t = touched[k];
       t.after_vertex = m.tin.vertex_of(t.id);
       if (!t.after_vertex.is_none()) {
         const std::uint32_t v = t.after_vertex.value();
@@ -908,7 +913,9 @@ EditSummary Session::apply(std::string_view script, const std::string& script_na
   edit.build = [&](Session& s, Edit& e, const SiteState&) {
     e.commands = std::move(parsed);  // The build runs once.
     e.pending_of_command.assign(e.commands.size(), 0);
+    constexpr std::size_t kKeysAhead = 16;  // The look-ups' misses overlap (EditableTin::prefetch_key).
     for (std::size_t k = 0; k < e.commands.size(); ++k) {
+      if (k + kKeysAhead < e.commands.size()) s.memory_->tin.prefetch_key(e.commands[k + kKeysAhead].id);
       EditCommand& c = e.commands[k];
       if (c.kind != EditCommand::Kind::add && c.kind != EditCommand::Kind::move) continue;
       if (!valid_id(c.id))

@@ -124,6 +124,10 @@ class EditableTin {
   std::size_t size() const { return tin_.vertex_count(); }
   // The live vertex the key names, or none.
   VertexId vertex_of(const PointKey& key) const;
+  // A hint: a look-up of `key` comes soon (see KeyIndex::prefetch).
+  void prefetch_key(std::string_view key) const {
+    if (key_index_ready_) vertex_of_key_.prefetch(key);
+  }
   PointKey key_of(VertexId v) const {
     return v.value() < named_from_ ? directory_->key_of(v) : names_[v.value() - named_from_].key;
   }

@@ -66,6 +66,12 @@ class KeyIndex {
     return is_spelled(slot.reference) ? spelled_[slot.reference & kIndexBits].vertex : VertexId(slot.reference);
   }
 
+  // Starts loading the slot a look-up of `key` reads first: a caller that
+  // knows its next keys a few look-ups ahead overlaps their cache misses.
+  void prefetch(std::string_view key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[tag_of(key) & (slots_.size() - 1)]);
+  }
+
   // Makes `key` name `vertex`, whose own key (key_of(vertex)) it is.
   template <class KeyOf>
   void set_named(std::string_view key, VertexId vertex, const KeyOf& key_of) {
