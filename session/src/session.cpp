@@ -129,6 +129,22 @@ struct Session::Memory final : editing::KeyDirectory {
                                                      std::to_string(v.value()) + " names no point)");
     return state_cache.emplace(v.value(), std::move(stored->second)).first->second;
   }
+  // Reads the states of those of `vertices` not read yet (none skipped),
+  // many rows a query (a vertex whose fid names no point is left for
+  // state() to report).
+  void read_states(std::span<const VertexId> vertices) const {
+    std::vector<std::pair<std::int64_t, std::uint32_t>> wanted;  // By fid.
+    for (const VertexId v : vertices)
+      if (!v.is_none() && !state_cache.contains(v.value())) wanted.emplace_back(fid_of_vertex[v.value()], v.value());
+    std::sort(wanted.begin(), wanted.end());
+    wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+    std::vector<std::int64_t> fids(wanted.size());
+    for (std::size_t k = 0; k < wanted.size(); ++k) fids[k] = wanted[k].first;
+    site.points_of_fids(fids, [&](std::int64_t fid, PointState&& p) {
+      const auto at = std::lower_bound(wanted.begin(), wanted.end(), std::pair(fid, std::uint32_t(0)));
+      for (auto it = at; it != wanted.end() && it->first == fid; ++it) state_cache.try_emplace(it->second, p);
+    });
+  }
   std::optional<PointState> state_of(const std::string& id) const {
     const VertexId v = tin.vertex_of(id);
     if (v.is_none()) return std::nullopt;
@@ -511,16 +527,19 @@ EditSummary Session::run_edit(Edit& edit) {
     std::unordered_map<std::string_view, std::size_t> touched_index;  // Into the commands, which stay.
     touched_index.reserve(edit.commands.size());
     constexpr std::size_t kKeysAhead = 16;  // The look-ups' misses overlap (EditableTin::prefetch_key).
+    std::vector<VertexId> before_vertices;  // Of the touched points, in turn.
     for (std::size_t k = 0; k < edit.commands.size(); ++k) {
       if (k + kKeysAhead < edit.commands.size()) m.tin.prefetch_key(edit.commands[k + kKeysAhead].id);
       const EditCommand& c = edit.commands[k];
       if (!touched_index.emplace(c.id, touched.size()).second) continue;
-      TouchedPoint t;
+      TouchedPoint& t = touched.emplace_back();
       t.id = c.id;
-      const VertexId v = m.tin.vertex_of(c.id);
-      if (!v.is_none()) t.before = m.state(v), t.before_fid = m.fid_of_vertex[v.value()];
-      touched.push_back(std::move(t));
+      before_vertices.push_back(m.tin.vertex_of(c.id));
     }
+    m.read_states(before_vertices);
+    for (std::size_t k = 0; k < touched.size(); ++k)
+      if (const VertexId v = before_vertices[k]; !v.is_none())
+        touched[k].before = m.state(v), touched[k].before_fid = m.fid_of_vertex[v.value()];
     const std::size_t first_new_vertex = m.tin.triangulation().vertex_slot_count();
     // The finite triangles, net, from the slots the edit wrote: a slot's
     // stored corners died, its corners now were made (a triangle made and

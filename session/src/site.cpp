@@ -232,7 +232,7 @@ Site::Site(const std::filesystem::path& path, bool wait_for_lock)
               }(),
               path),
           Database::Mode::read_write, wait_for_lock ? kWaitTimeoutMs : kBusyTimeoutMs) {
-  statements_.resize(27);
+  statements_.resize(29);
   register_geometry_functions(db_.handle());
   db_.execute("PRAGMA synchronous = FULL");  // Before an upgrade commits too.
   check_layout();
@@ -416,6 +416,37 @@ std::optional<std::pair<std::string, PointState>> Site::point_of_fid(std::int64_
   }
   s.reset();
   return out;
+}
+
+void Site::points_of_fids(std::span<const std::int64_t> fids,
+                          const std::function<void(std::int64_t fid, PointState&& point)>& each) {
+  constexpr std::size_t kFidsAStatement = 64;
+  static const std::string select = "SELECT fid, geom, elevation, description, work_x, work_y FROM points WHERE fid IN ";
+  static const std::string many = select + in_list(kFidsAStatement);
+  auto read_rows = [&](Statement& s) {
+    while (s.step()) {
+      const std::optional<Point3> xyz = read_point_blob(s.blob(1));
+      if (!xyz) {
+        const std::int64_t fid = s.integer(0);
+        s.reset();
+        throw SiteError(SiteError::Kind::bad_file, name() + ": the file is corrupt (point fid " + std::to_string(fid) +
+                                                       " has no PointZ geometry)");
+      }
+      each(s.integer(0), PointState{xyz->x, xyz->y, s.real(2), s.real(4), s.real(5), s.text(3)});
+    }
+    s.reset();
+  };
+  std::size_t done = 0;
+  for (; done + kFidsAStatement <= fids.size(); done += kFidsAStatement) {
+    Statement& s = cached(27, many.c_str());
+    for (std::size_t k = 0; k < kFidsAStatement; ++k) s.bind(int(k + 1), fids[done + k]);
+    read_rows(s);
+  }
+  for (; done < fids.size(); ++done) {
+    Statement& s = cached(28, (select + "(?)").c_str());
+    s.bind(1, fids[done]);
+    read_rows(s);
+  }
 }
 
 std::optional<SlotCounts> Site::slot_counts() {

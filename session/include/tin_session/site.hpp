@@ -171,6 +171,10 @@ class Site {
   // Every point's fid and id, in one pass.
   void read_point_ids(const std::function<void(std::int64_t fid, std::string_view id)>& each);
   std::optional<std::pair<std::string, PointState>> point_of_fid(std::int64_t fid);
+  // The points of many fids, many a statement: each(fid, state) for each
+  // fid that names a point, in no particular order.
+  void points_of_fids(std::span<const std::int64_t> fids,
+                      const std::function<void(std::int64_t fid, PointState&& point)>& each);
 
   // --- The stored slots ------------------------------------------------------
   std::optional<SlotCounts> slot_counts();
