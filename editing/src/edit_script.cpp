@@ -107,10 +107,9 @@ std::vector<EditCommand> parse_edit_script(std::string_view script, std::size_t 
 ScriptCounts apply_edit_script(EditableTin& tin, const std::vector<EditCommand>& commands,
                                const RowOfCommand& row_of) {
   ScriptCounts counts;
-  constexpr std::size_t kKeysAhead = 16;  // Each edit's key look-up started a few edits before it.
   for (std::size_t k = 0; k < commands.size(); ++k) {
     const EditCommand& command = commands[k];
-    if (k + kKeysAhead < commands.size()) tin.prefetch_key(commands[k + kKeysAhead].id);
+    if (k + EditableTin::kKeysAhead < commands.size()) tin.prefetch_key(commands[k + EditableTin::kKeysAhead].id);
     auto fail = [&](const std::string& reason) {
       throw EditScriptError(command.line, reason + " in '" + command.text + "'");
     };

@@ -526,7 +526,7 @@ EditSummary Session::run_edit(Edit& edit) {
     std::vector<TouchedPoint> touched;
     std::unordered_map<std::string_view, std::size_t> touched_index;  // Into the commands, which stay.
     touched_index.reserve(edit.commands.size());
-    constexpr std::size_t kKeysAhead = 16;  // The look-ups' misses overlap (EditableTin::prefetch_key).
+    constexpr std::size_t kKeysAhead = editing::EditableTin::kKeysAhead;  // See prefetch_key.
     std::vector<VertexId> before_vertices;  // Of the touched points, in turn.
     for (std::size_t k = 0; k < edit.commands.size(); ++k) {
       if (k + kKeysAhead < edit.commands.size()) m.tin.prefetch_key(edit.commands[k + kKeysAhead].id);
@@ -932,7 +932,7 @@ EditSummary Session::apply(std::string_view script, const std::string& script_na
   edit.build = [&](Session& s, Edit& e, const SiteState&) {
     e.commands = std::move(parsed);  // The build runs once.
     e.pending_of_command.assign(e.commands.size(), 0);
-    constexpr std::size_t kKeysAhead = 16;  // The look-ups' misses overlap (EditableTin::prefetch_key).
+    constexpr std::size_t kKeysAhead = editing::EditableTin::kKeysAhead;  // See prefetch_key.
     for (std::size_t k = 0; k < e.commands.size(); ++k) {
       if (k + kKeysAhead < e.commands.size()) s.memory_->tin.prefetch_key(e.commands[k + kKeysAhead].id);
       EditCommand& c = e.commands[k];

@@ -373,18 +373,17 @@ std::size_t Site::triangle_count() {
 
 void Site::read_points(const std::function<void(std::int64_t, const std::string&, const PointState&)>& each) {
   Statement s = db_.prepare("SELECT fid, point_id, geom, elevation, description, work_x, work_y FROM points");
-  PointState p;
-  while (s.step()) {
-    const std::optional<Point3> xyz = read_point_blob(s.blob(2));
-    if (!xyz)
-      throw SiteError(SiteError::Kind::bad_file,
-                      name() + ": the file is corrupt (point fid " + std::to_string(s.integer(0)) +
-                          " has no PointZ geometry)");
-    p.x = xyz->x, p.y = xyz->y, p.z = s.real(3);
-    p.description = s.text(4);
-    p.work_x = s.real(5), p.work_y = s.real(6);
-    each(s.integer(0), s.text(1), p);
+  while (s.step()) each(s.integer(0), s.text(1), point_state_of_row(s, 2, s.integer(0)));
+}
+
+PointState Site::point_state_of_row(Statement& s, int geom, std::int64_t fid) {
+  const std::optional<Point3> xyz = read_point_blob(s.blob(geom));
+  if (!xyz) {
+    s.reset();
+    throw SiteError(SiteError::Kind::bad_file,
+                    name() + ": the file is corrupt (point fid " + std::to_string(fid) + " has no PointZ geometry)");
   }
+  return {xyz->x, xyz->y, s.real(geom + 1), s.real(geom + 3), s.real(geom + 4), s.text(geom + 2)};
 }
 
 void Site::read_point_ids(const std::function<void(std::int64_t, std::string_view)>& each) {
@@ -405,15 +404,7 @@ std::optional<std::pair<std::string, PointState>> Site::point_of_fid(std::int64_
   Statement& s = cached(15, "SELECT point_id, geom, elevation, description, work_x, work_y FROM points WHERE fid = ?");
   s.bind(1, fid);
   std::optional<std::pair<std::string, PointState>> out;
-  if (s.step()) {
-    const std::optional<Point3> xyz = read_point_blob(s.blob(1));
-    if (!xyz) {
-      s.reset();
-      throw SiteError(SiteError::Kind::bad_file, name() + ": the file is corrupt (point fid " + std::to_string(fid) +
-                                                     " has no PointZ geometry)");
-    }
-    out.emplace(s.text(0), PointState{xyz->x, xyz->y, s.real(2), s.real(4), s.real(5), s.text(3)});
-  }
+  if (s.step()) out.emplace(s.text(0), point_state_of_row(s, 1, fid));
   s.reset();
   return out;
 }
@@ -422,17 +413,12 @@ void Site::points_of_fids(std::span<const std::int64_t> fids,
                           const std::function<void(std::int64_t fid, PointState&& point)>& each) {
   constexpr std::size_t kFidsAStatement = 64;
   static const std::string select = "SELECT fid, geom, elevation, description, work_x, work_y FROM points WHERE fid IN ";
-  static const std::string many = select + in_list(kFidsAStatement);
+  static const std::string many = select + placeholder_rows(int(kFidsAStatement), 1);
+  static const std::string one = select + placeholder_rows(1, 1);
   auto read_rows = [&](Statement& s) {
     while (s.step()) {
-      const std::optional<Point3> xyz = read_point_blob(s.blob(1));
-      if (!xyz) {
-        const std::int64_t fid = s.integer(0);
-        s.reset();
-        throw SiteError(SiteError::Kind::bad_file, name() + ": the file is corrupt (point fid " + std::to_string(fid) +
-                                                       " has no PointZ geometry)");
-      }
-      each(s.integer(0), PointState{xyz->x, xyz->y, s.real(2), s.real(4), s.real(5), s.text(3)});
+      const std::int64_t fid = s.integer(0);
+      each(fid, point_state_of_row(s, 1, fid));
     }
     s.reset();
   };
@@ -443,7 +429,7 @@ void Site::points_of_fids(std::span<const std::int64_t> fids,
     read_rows(s);
   }
   for (; done < fids.size(); ++done) {
-    Statement& s = cached(28, (select + "(?)").c_str());
+    Statement& s = cached(28, one.c_str());
     s.bind(1, fids[done]);
     read_rows(s);
   }
@@ -526,7 +512,7 @@ void Site::update_point(std::int64_t fid, const PointState& p) {
 
 void Site::delete_points(std::span<const std::int64_t> fids) {
   constexpr std::size_t kRowsAStatement = 64;
-  static const std::string many = "DELETE FROM points WHERE fid IN " + in_list(kRowsAStatement);
+  static const std::string many = "DELETE FROM points WHERE fid IN " + placeholder_rows(int(kRowsAStatement), 1);
   run_rows(cached(25, many.c_str()), kRowsAStatement, cached(4, "DELETE FROM points WHERE fid = ?"), 1, fids.size(),
            [&](Statement& s, int at, std::size_t k) { s.bind(at, fids[k]); });
 }

@@ -113,10 +113,4 @@ std::string placeholder_rows(int columns, std::size_t rows) {
   return out;
 }
 
-std::string in_list(std::size_t count) {
-  std::string out = "(";
-  for (std::size_t k = 0; k < count; ++k) out += k == 0 ? "?" : ", ?";
-  return out + ")";
-}
-
 }  // namespace tin::session

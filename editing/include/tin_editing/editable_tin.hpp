@@ -14,6 +14,7 @@
 // keeps per vertex (its row in a VTK array, say) stays valid across undo.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -124,7 +125,10 @@ class EditableTin {
   std::size_t size() const { return tin_.vertex_count(); }
   // The live vertex the key names, or none.
   VertexId vertex_of(const PointKey& key) const;
-  // A hint: a look-up of `key` comes soon (see KeyIndex::prefetch).
+  // A hint: a look-up of `key` comes soon (see KeyIndex::prefetch). A
+  // caller going through many keys gives each kKeysAhead look-ups before
+  // its own, which overlaps their cache misses.
+  static constexpr std::size_t kKeysAhead = 16;
   void prefetch_key(std::string_view key) const {
     if (key_index_ready_) vertex_of_key_.prefetch(key);
   }

@@ -233,6 +233,10 @@ class Site {
   void check_layout();
   void upgrade_from_layout_1();
   Statement& cached(int slot, const char* sql);
+  // The point of a points row selected as "geom, elevation, description,
+  // work_x, work_y" from column `geom` on; a blob that is not a PointZ is
+  // a corrupt file (`fid` names the row in the message).
+  PointState point_state_of_row(Statement& s, int geom, std::int64_t fid);
 
   Database db_;
   std::int32_t srs_id_ = -1;

@@ -83,10 +83,8 @@ class Statement {
 // statement.
 //
 // "(?, ?, ?), (?, ?, ?)": the placeholders of `rows` rows of `columns`
-// values, for `INSERT ... VALUES`.
+// values, for `INSERT ... VALUES` (one row of n: an `IN` list of n).
 std::string placeholder_rows(int columns, std::size_t rows);
-// "(?, ?, ?)": an IN list of `count` parameters.
-std::string in_list(std::size_t count);
 
 // Binds and runs `count` rows, `group` rows a statement through `many`
 // (made with placeholder_rows(columns, group)) and the rest one by one
@@ -94,7 +92,7 @@ std::string in_list(std::size_t count);
 template <class BindRow>
 void run_rows(Statement& many, std::size_t group, Statement& one, int columns, std::size_t count, BindRow bind) {
   std::size_t done = 0;
-  for (; count >= group && done + group <= count; done += group) {
+  for (; done + group <= count; done += group) {
     for (std::size_t k = 0; k < group; ++k) bind(many, int(k) * columns + 1, done + k);
     many.run();
   }
