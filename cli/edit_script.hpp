@@ -16,7 +16,8 @@ using editing::EditCommand;
 
 // Parses a whole script; a malformed line is io::ParseError "PATH:LINE:
 // REASON in 'TEXT'" (reasons in tin_editing/edit_script.hpp). The file is
-// only read; "PATH: cannot open" and "PATH: cannot read" when it cannot be.
+// only read, whole; "PATH: cannot open: REASON" and "PATH: cannot read:
+// REASON" when it cannot be (io::read_whole_file).
 std::vector<EditCommand> read_edit_script(const std::filesystem::path& path);
 // The same for text in memory; name_for_errors takes the place of PATH (the
 // fuzz target feeds it arbitrary bytes).

@@ -4,9 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +16,7 @@
 #include "tin_io/errors.hpp"
 #include "tin_io/mesh_writer.hpp"
 #include "tin_io/point_input.hpp"
+#include "tin_io/whole_file.hpp"
 #include "tin_session/session.hpp"
 #include "tin_session/site_error.hpp"
 
@@ -161,11 +160,7 @@ int run(const std::string& verb, const std::vector<std::string>& raw) {
     report("remove", s.remove(p[1], command));
   } else if (verb == "apply") {
     expect_positionals(args, 2, 2, "apply SITE SCRIPT");
-    std::ifstream in(p[1], std::ios::binary);
-    if (!in) throw io::ParseError(p[1], 0, "cannot open the script");
-    std::stringstream text;
-    text << in.rdbuf();
-    report("apply", s.apply(text.str(), p[1], command));
+    report("apply", s.apply(io::read_whole_file(p[1]), p[1], command));
   } else if (verb == "import") {
     expect_positionals(args, 2, 1000000, "import SITE POINTS...");
     const std::vector<std::string> inputs(p.begin() + 1, p.end());

@@ -244,6 +244,20 @@ TEST_F(Cli, ReplayErrorsNameTheLineAndWriteNothing) {
   }
 }
 
+// A script that cannot be read is an error, not an empty script (a directory
+// once replayed as one and wrote an empty TIN).
+TEST_F(Cli, ReplayOfAScriptThatCannotBeReadWritesNothing) {
+  const fs::path output = dir_ / "out.off";
+  const fs::path missing = dir_ / "missing.txt";
+  Outcome r = run("replay " + missing.string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin replay: " + missing.string() + ": cannot open: No such file or directory\n");
+  r = run("replay " + dir_.string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "tin replay: " + dir_.string() + ": cannot open: Is a directory\n");
+  EXPECT_FALSE(fs::exists(output));
+}
+
 // Runs of removals longer than replay hands to the core at once (64), cut by
 // an undo and an add: the TIN left is the one `tin build` makes of the points
 // left, triangle for triangle (compared by coordinates).

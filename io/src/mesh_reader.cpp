@@ -16,6 +16,7 @@
 #include "text_scan.hpp"
 #include "tin_io/errors.hpp"
 #include "tin_io/number_format.hpp"
+#include "tin_io/whole_file.hpp"
 
 namespace tin::io {
 namespace {
@@ -516,7 +517,7 @@ Mesh read_mesh(const std::filesystem::path& path, MeshFormat format) {
   if (format == MeshFormat::gpkg) return detail::read_geopackage(path);
   std::string text;
   try {
-    text = detail::read_whole_file(path);
+    text = read_whole_file(path);
   } catch (const std::bad_alloc&) {
     throw ParseError(name, 0, "out of memory while reading mesh");
   } catch (const std::length_error&) {

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "tin_io/errors.hpp"
+#include "tin_io/whole_file.hpp"
 
 namespace tin::io::detail {
 namespace {
@@ -77,26 +78,6 @@ std::size_t read_stream_some(std::istream& in, char* to, std::size_t room, const
   return 0;
 }
 
-std::string read_whole_file(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::size_t size_hint = 0;
-  const FdCloser closer{open_for_reading(path, size_hint)};
-  const int fd = closer.fd;
-
-  // The size is only a hint (pipes and /proc files report 0), so read to EOF.
-  // One spare byte lets the final, empty read happen without growing.
-  std::string data;
-  data.resize(size_hint > 0 ? size_hint + 1 : 65536);
-  std::size_t used = 0;
-  for (;;) {
-    if (used == data.size()) data.resize(data.size() * 2);
-    const std::size_t n = read_some(fd, data.data() + used, data.size() - used, name);
-    if (n == 0) break;
-    used += n;
-  }
-  data.resize(used);
-  return data;
-}
 
 std::size_t count_lines(std::string_view text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
@@ -354,3 +335,28 @@ std::string quote(std::string_view token) {
 }
 
 }  // namespace tin::io::detail
+
+namespace tin::io {
+
+std::string read_whole_file(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::size_t size_hint = 0;
+  const detail::FdCloser closer{detail::open_for_reading(path, size_hint)};
+  const int fd = closer.fd;
+
+  // The size is only a hint (pipes and /proc files report 0), so read to EOF.
+  // One spare byte lets the final, empty read happen without growing.
+  std::string data;
+  data.resize(size_hint > 0 ? size_hint + 1 : 65536);
+  std::size_t used = 0;
+  for (;;) {
+    if (used == data.size()) data.resize(data.size() * 2);
+    const std::size_t n = detail::read_some(fd, data.data() + used, data.size() - used, name);
+    if (n == 0) break;
+    used += n;
+  }
+  data.resize(used);
+  return data;
+}
+
+}  // namespace tin::io

@@ -15,10 +15,6 @@
 
 namespace tin::io::detail {
 
-// The whole content of a file. Throws ParseError(path, 0, "cannot open: ...")
-// or ParseError(path, 0, "cannot read: ...").
-std::string read_whole_file(const std::filesystem::path& path);
-
 // Opens a file (or pipe) for reading; size_hint is its size when it is a
 // regular file, else 0. Throws ParseError(path, 0, "cannot open: ...") (also
 // for a directory).

@@ -327,6 +327,15 @@ class SessionCliTest(unittest.TestCase):
         self.assertEqual((r.returncode, r.stderr), (1, f"tin session apply: {script}:2: unknown id '8' in 'remove 8'\n"))
         self.assertEqual(site.state(), (0, 0))
         self.assertNotIn("9", site.points())
+        # A script that cannot be read is no script: a directory once read as
+        # an empty one and made an empty version.
+        missing = os.path.join(self.dir, "missing.txt")
+        r = run("apply", site.path, missing, check=False)
+        self.assertEqual((r.returncode, r.stderr),
+                         (1, f"tin session apply: {missing}: cannot open: No such file or directory\n"))
+        r = run("apply", site.path, self.dir, check=False)
+        self.assertEqual((r.returncode, r.stderr), (1, f"tin session apply: {self.dir}: cannot open: Is a directory\n"))
+        self.assertEqual(site.state(), (0, 0))
         r = run("add", site.path, "5", "x", 1, 1, check=False)
         self.assertEqual((r.returncode, r.stderr), (2, "tin session add: x 'x' is not a number\n"))
 
