@@ -440,6 +440,38 @@ TEST(Session, AScriptThatRewritesMostOfTheSiteKeepsItsLayersAndIndexWhole) {
   expect_site_holds(site, model, "redo of the script");
 }
 
+// Lines that leave a point as it was (a move to where it is, its removal and
+// an add at the same place, an add of a new id and its removal) change no
+// point: the summary counts only the one real move, the version records
+// only it, and the points keep their rows.
+TEST(Session, AScriptThatPutsPointsBackChangesOnlyWhatMoved) {
+  TempDir dir("back");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  for (int i = 0; i < 20; ++i) model[std::to_string(i + 1)] = {double(i % 5) * 3 + 0.25 * i, double(i / 5) * 2, double(i)};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  auto at = [&](const std::string& id) {
+    const ModelPoint& p = model.at(id);
+    char text[96];
+    std::snprintf(text, sizeof text, "%.17g %.17g %.17g", p.x, p.y, p.z);
+    return std::string(text);
+  };
+  const std::string script = "move 5 " + at("5") + "\nremove 6\nadd 6 " + at("6") +
+                             "\nadd t 1 1 1\nremove t\nmove 7 0.5 0.75 9\n";
+  model["7"] = {0.5, 0.75, 9};
+  Session s(site);
+  const EditSummary summary = s.apply(script, "back.txt", "apply");
+  EXPECT_EQ(summary.added, 0u);
+  EXPECT_EQ(summary.removed, 0u);
+  EXPECT_EQ(summary.moved, 1u);
+  const VersionDiff diff = s.diff(0, 1);
+  EXPECT_TRUE(diff.added.empty());
+  EXPECT_TRUE(diff.removed.empty());
+  EXPECT_EQ(diff.moved, std::vector<std::string>{"7"});
+  expect_site_holds(site, model, "the points put back");
+}
+
 // A site whose triangles layer has no R-tree (made before sites had one,
 // or its index dropped in a GIS) takes a long script all the same, and is
 // left without one.

@@ -268,11 +268,16 @@ namespace {
 
 // What an edit changed, net: the points (with their fids before) and the
 // triangles (as vertex triples).
+// A point the commands touch. The id is the commands' own and the states
+// are the state cache's (its entries stay where they are as it grows): a
+// long script touches 10^6 points, and copies of both cost 200 bytes each.
 struct TouchedPoint {
-  std::string id;
-  std::optional<PointState> before, after;
+  std::string_view id;
+  const PointState* before = nullptr;  // Null: no point had the id.
+  const PointState* after = nullptr;
   std::int64_t before_fid = 0;
   VertexId after_vertex;
+  bool changed() const { return before && after ? !(*before == *after) : before != after; }
 };
 
 }  // namespace
@@ -539,7 +544,7 @@ EditSummary Session::run_edit(Edit& edit) {
     m.read_states(before_vertices);
     for (std::size_t k = 0; k < touched.size(); ++k)
       if (const VertexId v = before_vertices[k]; !v.is_none())
-        touched[k].before = m.state(v), touched[k].before_fid = m.fid_of_vertex[v.value()];
+        touched[k].before = &m.state(v), touched[k].before_fid = m.fid_of_vertex[v.value()];
     const std::size_t first_new_vertex = m.tin.triangulation().vertex_slot_count();
     // The finite triangles, net, from the slots the edit wrote: a slot's
     // stored corners died, its corners now were made (a triangle made and
@@ -592,9 +597,9 @@ EditSummary Session::run_edit(Edit& edit) {
       if (!t.after_vertex.is_none()) {
         const std::uint32_t v = t.after_vertex.value();
         if (v >= first_new_vertex) m.state_cache[v] = edit.pending[m.tin.row_of(t.after_vertex)];
-        t.after = m.state(t.after_vertex);
+        t.after = &m.state(t.after_vertex);
       }
-      points_written += t.before != t.after;
+      points_written += t.changed();
     }
     std::size_t triangles_removed = 0, triangles_added = 0;
     for (const auto& [t, count] : net) triangles_removed += count < 0, triangles_added += count > 0;
@@ -618,18 +623,18 @@ EditSummary Session::run_edit(Edit& edit) {
 
     // Their rows.
     EditSummary summary;
-    std::vector<PointChange> changes;
+    std::vector<PointChangeView> changes;
     std::vector<Site::PointRow> added_points;
     std::vector<VertexId> added_vertices;
     std::vector<std::int64_t> removed_fids;
     for (TouchedPoint& t : touched) {
-      if (t.before == t.after) {
+      if (!t.changed()) {
         if (t.after) m.set_fid(t.after_vertex, t.before_fid);
         continue;
       }
       if (!t.before) {
         ++summary.added;
-        added_points.push_back({t.id, &*t.after});
+        added_points.push_back({t.id, t.after});
         added_vertices.push_back(t.after_vertex);
       } else if (!t.after) {
         ++summary.removed;

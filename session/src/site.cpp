@@ -122,7 +122,7 @@ void register_geometry_functions(sqlite3* db) {
 // The first 16 bytes of every SQLite database file.
 constexpr char kSqliteMagic[16] = "SQLite format 3";
 
-void bind_state(Statement& s, int first, const std::optional<PointState>& p) {
+void bind_state(Statement& s, int first, const PointState* p) {
   if (!p) {
     for (int i = 0; i < 6; ++i) s.bind_null(first + i);
     return;
@@ -546,7 +546,7 @@ void Site::index_triangle_corners() {
   db_.execute("CREATE UNIQUE INDEX IF NOT EXISTS triangles_corners ON triangles(a, b, c)");
 }
 
-void Site::append_version(const VersionRecord& r, const std::vector<PointChange>& changes) {
+void Site::append_version(const VersionRecord& r, std::span<const PointChangeView> changes) {
   Statement& history = cached(7, "INSERT INTO tin_history VALUES(?, ?, ?, ?, ?, ?, ?, ?)");
   history.bind(1, std::int64_t(r.version))
       .bind(2, std::string_view(r.time))
@@ -563,7 +563,7 @@ void Site::append_version(const VersionRecord& r, const std::vector<PointChange>
   static const std::string one = "INSERT INTO tin_changes VALUES" + placeholder_rows(kColumns, 1);
   run_rows(cached(26, many.c_str()), kRowsAStatement, cached(8, one.c_str()), kColumns, changes.size(),
            [&](Statement& s, int at, std::size_t k) {
-             s.bind(at, std::int64_t(r.version)).bind(at + 1, std::int64_t(k)).bind(at + 2, std::string_view(changes[k].id));
+             s.bind(at, std::int64_t(r.version)).bind(at + 1, std::int64_t(k)).bind(at + 2, changes[k].id);
              bind_state(s, at + 3, changes[k].before);
              bind_state(s, at + 9, changes[k].after);
            });

@@ -86,6 +86,15 @@ struct PointChange {
   std::optional<PointState> after;
 };
 
+// The same as append_version writes it, over states the caller keeps: a long
+// script changes 10^6 points, and copies of their ids and states would cost
+// about 200 bytes each while the version is written.
+struct PointChangeView {
+  std::string_view id;
+  const PointState* before = nullptr;  // Null: the id named no point.
+  const PointState* after = nullptr;
+};
+
 // A version's row of tin_history.
 struct VersionRecord {
   std::uint64_t version = 0;
@@ -221,7 +230,7 @@ class Site {
   void index_layer(const std::string& layer);
 
   // --- History -------------------------------------------------------------
-  void append_version(const VersionRecord& record, const std::vector<PointChange>& changes);
+  void append_version(const VersionRecord& record, std::span<const PointChangeView> changes);
   std::vector<VersionRecord> versions();
   std::optional<VersionRecord> version(std::uint64_t v);
   std::vector<PointChange> changes_of(std::uint64_t version);
