@@ -442,8 +442,8 @@ TEST(Session, AScriptThatRewritesMostOfTheSiteKeepsItsLayersAndIndexWhole) {
 
 // Lines that leave a point as it was (a move to where it is, its removal and
 // an add at the same place, an add of a new id and its removal) change no
-// point: the summary counts only the one real move, the version records
-// only it, and the points keep their rows.
+// point, and a point named by several lines changes once: the summary and
+// the version count each point once, and the points keep their rows.
 TEST(Session, AScriptThatPutsPointsBackChangesOnlyWhatMoved) {
   TempDir dir("back");
   const fs::path site = dir.path / "site.gpkg";
@@ -458,17 +458,20 @@ TEST(Session, AScriptThatPutsPointsBackChangesOnlyWhatMoved) {
     return std::string(text);
   };
   const std::string script = "move 5 " + at("5") + "\nremove 6\nadd 6 " + at("6") +
-                             "\nadd t 1 1 1\nremove t\nmove 7 0.5 0.75 9\n";
+                             "\nadd t 1 1 1\nremove t\nmove 7 0.5 0.75 9\n"
+                             "move 8 1.5 0.5 2\nadd u 3.5 0.25 4\nmove 8 2.5 0.5 3\nmove u 4.5 0.25 5\n";
   model["7"] = {0.5, 0.75, 9};
+  model["8"] = {2.5, 0.5, 3};
+  model["u"] = {4.5, 0.25, 5};
   Session s(site);
   const EditSummary summary = s.apply(script, "back.txt", "apply");
-  EXPECT_EQ(summary.added, 0u);
+  EXPECT_EQ(summary.added, 1u);
   EXPECT_EQ(summary.removed, 0u);
-  EXPECT_EQ(summary.moved, 1u);
+  EXPECT_EQ(summary.moved, 2u);
   const VersionDiff diff = s.diff(0, 1);
-  EXPECT_TRUE(diff.added.empty());
+  EXPECT_EQ(diff.added, std::vector<std::string>{"u"});
   EXPECT_TRUE(diff.removed.empty());
-  EXPECT_EQ(diff.moved, std::vector<std::string>{"7"});
+  EXPECT_EQ(diff.moved, (std::vector<std::string>{"7", "8"}));
   expect_site_holds(site, model, "the points put back");
 }
 

@@ -7,7 +7,6 @@
 #include <functional>
 #include <map>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "tin_editing/edit_script.hpp"
 #include "tin_io/errors.hpp"
@@ -334,6 +333,33 @@ std::vector<TriangleId> distinct_in_order(std::vector<TriangleId> slots, std::si
   return slots;
 }
 
+// The index of the first command that names each id, in order. An open-
+// addressing table of command indices, each slot fetched some commands
+// before it is probed: a long script names 10^6 ids, and a node-based map
+// took a tenth of its apply, most of it waiting for buckets and nodes.
+std::vector<std::uint32_t> first_command_of_each_id(const std::vector<EditCommand>& commands) {
+  const std::size_t n = commands.size();
+  std::vector<std::uint64_t> hash(n);
+  for (std::size_t k = 0; k < n; ++k) hash[k] = std::hash<std::string_view>{}(commands[k].id);
+  const std::size_t mask = std::bit_ceil(std::max<std::size_t>(2 * n, 16)) - 1;
+  std::vector<std::uint32_t> table(mask + 1, 0);  // A command's index + 1; 0: empty.
+  std::vector<std::uint32_t> first;
+  constexpr std::size_t kAhead = 16;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + kAhead < n) __builtin_prefetch(&table[hash[k + kAhead] & mask]);
+    for (std::size_t at = hash[k] & mask;; at = (at + 1) & mask) {
+      const std::uint32_t there = table[at];
+      if (there == 0) {
+        table[at] = static_cast<std::uint32_t>(k + 1);
+        first.push_back(static_cast<std::uint32_t>(k));
+        break;
+      }
+      if (hash[there - 1] == hash[k] && commands[there - 1].id == commands[k].id) break;
+    }
+  }
+  return first;
+}
+
 bool is_finite(const std::array<VertexId, 3>& c) {
   return !c[0].is_none() && !Triangulation::is_frame(c[0]) && !Triangulation::is_frame(c[1]) &&
          !Triangulation::is_frame(c[2]);
@@ -528,18 +554,14 @@ EditSummary Session::run_edit(Edit& edit) {
     Memory& m = *memory_;
 
     // The points the commands touch, as they are before.
-    std::vector<TouchedPoint> touched;
-    std::unordered_map<std::string_view, std::size_t> touched_index;  // Into the commands, which stay.
-    touched_index.reserve(edit.commands.size());
+    const std::vector<std::uint32_t> first_commands = first_command_of_each_id(edit.commands);
+    std::vector<TouchedPoint> touched(first_commands.size());
     constexpr std::size_t kKeysAhead = editing::EditableTin::kKeysAhead;  // See prefetch_key.
-    std::vector<VertexId> before_vertices;  // Of the touched points, in turn.
-    for (std::size_t k = 0; k < edit.commands.size(); ++k) {
-      if (k + kKeysAhead < edit.commands.size()) m.tin.prefetch_key(edit.commands[k + kKeysAhead].id);
-      const EditCommand& c = edit.commands[k];
-      if (!touched_index.emplace(c.id, touched.size()).second) continue;
-      TouchedPoint& t = touched.emplace_back();
-      t.id = c.id;
-      before_vertices.push_back(m.tin.vertex_of(c.id));
+    std::vector<VertexId> before_vertices(first_commands.size());  // Of the touched points, in turn.
+    for (std::size_t k = 0; k < first_commands.size(); ++k) {
+      if (k + kKeysAhead < first_commands.size()) m.tin.prefetch_key(edit.commands[first_commands[k + kKeysAhead]].id);
+      touched[k].id = edit.commands[first_commands[k]].id;  // The commands stay.
+      before_vertices[k] = m.tin.vertex_of(touched[k].id);
     }
     m.read_states(before_vertices);
     for (std::size_t k = 0; k < touched.size(); ++k)
