@@ -133,7 +133,14 @@ class MapDirectory : public KeyDirectory {
   }
   PointKey key_of(VertexId v) const override { return key_of_vertex_.at(v.value()); }
   std::uint64_t row_of(VertexId v) const override { return row_of_vertex_.at(v.value()); }
-  mutable std::size_t lookups = 0;
+  bool each_key(const std::function<void(std::string_view, VertexId)>& visit) const override {
+    if (!listable) return false;
+    ++listings;
+    for (const auto& [key, v] : vertex_of_key_) visit(key, v);
+    return true;
+  }
+  bool listable = false;
+  mutable std::size_t lookups = 0, listings = 0;
 
  private:
   std::map<std::string, VertexId> vertex_of_key_;
@@ -210,6 +217,58 @@ TEST(EditableTin, AnAdoptedTinEditsLikeTheLoadedOne) {
       ASSERT_EQ(loaded.row_of(a), adopted.row_of(b));
     }
   }
+  EXPECT_TRUE(adopted.triangulation().validate().ok);
+}
+
+// Once the editor has asked a directory about many keys it lists them all,
+// and asks about no key after that. The keys it had edited or asked about
+// before keep their answers (a removed point stays removed, a moved one
+// where it went); the others take the list's; a key in neither names none.
+TEST(EditableTin, AnAdoptedTinListsItsDirectoryOnceAfterManyQuestions) {
+  std::mt19937_64 random(29);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<KeyedPoint> start;
+  for (int k = 0; k < 400; ++k) start.push_back({"s" + std::to_string(k), {unit(random), unit(random)}, double(k), std::uint64_t(k)});
+  const Options options{.locate = LocateMethod::walk, .seed = 5};
+  EditableTin loaded(options);
+  loaded.load(start);
+  MapDirectory directory(loaded);
+  directory.listable = true;
+  EditableTin adopted(options);
+  adopted.adopt(reopened(loaded.triangulation(), options), directory);
+  for (EditableTin* tin : {&loaded, &adopted}) {
+    ASSERT_TRUE(tin->remove("s1"));
+    ASSERT_TRUE(tin->remove("s2"));
+    ASSERT_TRUE(tin->move({"s3", {0.125, 0.375}, 9, 9}));
+    ASSERT_TRUE(tin->add({"n0", {0.625, 0.875}, 1, 500}));
+    ASSERT_TRUE(tin->undo());  // Brings s3 back where it was, and n0 leaves.
+    ASSERT_TRUE(tin->move({"s4", {0.375, 0.125}, 8, 8}));
+  }
+  // Questions about new keys: each one is asked until the list is made.
+  std::size_t asked = 0;
+  for (int k = 0; k < 600; ++k) {
+    const std::string fresh = "f" + std::to_string(k);
+    ASSERT_TRUE(adopted.vertex_of(fresh).is_none());
+    if (directory.listings == 0) asked = directory.lookups;
+  }
+  EXPECT_EQ(directory.listings, 1u);
+  EXPECT_EQ(directory.lookups, asked);
+  EXPECT_LT(asked, 600u);
+  std::vector<std::string> keys = {"n0", "f1", "zz"};
+  for (const KeyedPoint& p : start) keys.push_back(p.key.str());
+  for (const std::string& k : keys) {
+    const VertexId a = loaded.vertex_of(k), b = adopted.vertex_of(k);
+    ASSERT_EQ(a.is_none(), b.is_none()) << k;
+    if (a.is_none()) continue;
+    EXPECT_EQ(loaded.triangulation().point(a), adopted.triangulation().point(b)) << k;
+    EXPECT_EQ(loaded.row_of(a), adopted.row_of(b)) << k;
+  }
+  EXPECT_EQ(directory.lookups, asked);
+  ASSERT_TRUE(adopted.remove("s7"));
+  EXPECT_TRUE(adopted.vertex_of("s7").is_none());
+  EXPECT_EQ(adopted.add({"s7", {0.875, 0.625}, 3, 7}).status, EditStatus::done);
+  EXPECT_EQ(adopted.add({"s8", {0.875, 0.125}, 3, 7}).status, EditStatus::key_exists);
+  EXPECT_EQ(directory.lookups, asked);
   EXPECT_TRUE(adopted.triangulation().validate().ok);
 }
 

@@ -475,6 +475,42 @@ TEST(Session, AScriptThatPutsPointsBackChangesOnlyWhatMoved) {
   expect_site_holds(site, model, "the points put back");
 }
 
+// A session that has edited the site and then meets a script naming many
+// ids lists the site's ids (the editor's KeyDirectory::each_key): the rows
+// its own edits wrote are not the opening's and are passed over, and the ids
+// they name keep what those edits made of them.
+TEST(Session, ManyIdsAfterEditsInTheSameSessionMeetTheEditsOwnRows) {
+  TempDir dir("listed");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  for (int i = 1; i <= 40; ++i) model[std::to_string(i)] = {double(i % 7) * 3 + 0.125 * i, double(i / 7) * 2, double(i)};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  Session s(site);
+  s.add({"a", 7.25, 5.5, 1, std::nullopt}, "add a");
+  s.move({"3", 2.75, 9.5, 4, std::nullopt}, "move 3");
+  s.remove("4", "remove 4");
+  model["a"] = {7.25, 5.5, 1};
+  model["3"] = {2.75, 9.5, 4};
+  model.erase("4");
+  std::string script;
+  for (int i = 0; i < 300; ++i) {
+    const ModelPoint p{100 + double(i % 20), 100 + double(i / 20), 0.5};
+    script += "add m" + std::to_string(i) + " " + std::to_string(int(p.x)) + " " + std::to_string(int(p.y)) + " 0.5\n";
+    model["m" + std::to_string(i)] = p;
+  }
+  script += "remove a\nmove 3 1.5 9.5 6\nadd 4 4.5 8.5 2\nremove 5\n";
+  model.erase("a");
+  model["3"] = {1.5, 9.5, 6};
+  model["4"] = {4.5, 8.5, 2};
+  model.erase("5");
+  const EditSummary summary = s.apply(script, "many.txt", "apply");
+  EXPECT_EQ(summary.added, 301u);
+  EXPECT_EQ(summary.removed, 2u);
+  EXPECT_EQ(summary.moved, 1u);
+  expect_site_holds(site, model, "many ids after edits");
+}
+
 // A site whose triangles layer has no R-tree (made before sites had one,
 // or its index dropped in a GIS) takes a long script all the same, and is
 // left without one.

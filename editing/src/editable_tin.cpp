@@ -29,6 +29,8 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   vertex_of_key_.clear();
   key_index_ready_ = false;
   directory_ = nullptr;
+  directory_questions_ = 0;
+  directory_listed_ = false;
   named_from_ = 0;
   names_.clear();
   std::vector<Point2> xy(points.size());
@@ -56,6 +58,8 @@ void EditableTin::adopt(Triangulation tin, const KeyDirectory& directory) {
   vertex_of_key_.clear();
   key_index_ready_ = true;
   directory_ = &directory;
+  directory_questions_ = 0;
+  directory_listed_ = false;
   named_from_ = static_cast<std::uint32_t>(tin_.vertex_slot_count());
   names_.clear();
   start_history();
@@ -96,7 +100,11 @@ void EditableTin::ensure_key_index() const {
 VertexId EditableTin::vertex_of(const PointKey& key) const {
   ensure_key_index();
   if (const std::optional<VertexId> v = vertex_of_key_.find(key.view(), key_of_named())) return *v;
-  if (!directory_) return VertexId::none();
+  if (!directory_ || directory_listed_) return VertexId::none();
+  if (++directory_questions_ > kQuestionsBeforeListing + size() / 4 && list_directory()) {
+    const std::optional<VertexId> v = vertex_of_key_.find(key.view(), key_of_named());
+    return v ? *v : VertexId::none();
+  }
   // The directory answers for the TIN at adoption, which stays as it was, so
   // its answer is kept: an edit asks for its key two or three times (the
   // script's check, the edit's own, the caller's look at the point before),
@@ -104,6 +112,17 @@ VertexId EditableTin::vertex_of(const PointKey& key) const {
   const VertexId v = directory_->vertex_of(key);
   vertex_of_key_.set_spelled(key.view(), v, key_of_named());
   return v;
+}
+
+// Puts each key of the adoption that the index has not got into it, with
+// its vertex then. A key the index has was edited since, or asked about:
+// the index's answer is the one that holds now.
+bool EditableTin::list_directory() const {
+  const bool listed = directory_->each_key([&](std::string_view key, VertexId v) {
+    if (!vertex_of_key_.find(key, key_of_named())) vertex_of_key_.set_spelled(key, v, key_of_named());
+  });
+  directory_listed_ = listed;
+  return listed;
 }
 
 void EditableTin::set_key(const PointKey& key, VertexId v) {

@@ -46,12 +46,6 @@ struct TripleHash {
   }
 };
 
-// Looks string_view keys up in a map by std::string without a copy.
-struct IdHash {
-  using is_transparent = void;
-  std::size_t operator()(std::string_view id) const { return std::hash<std::string_view>{}(id); }
-};
-
 bool valid_id(const std::string& id) {
   if (id.empty()) return false;
   for (char c : id)
@@ -99,14 +93,11 @@ struct Session::Memory final : editing::KeyDirectory {
   // many edits), else (fid, vertex) pairs sorted by fid.
   std::vector<std::uint32_t> vertex_of_fid;
   std::vector<std::pair<std::int64_t, std::uint32_t>> sparse_vertex_of_fid;
+  std::int64_t largest_fid_at_opening = 0;
   std::vector<std::uint32_t> refidded;       // Stored vertex slots whose fid an edit changed.
   std::vector<TriangleId> written_slots;     // Triangle slots written since the site's were.
   // The points read from the site or made by edits, by handle.
   mutable std::unordered_map<std::uint32_t, PointState> state_cache;
-  // The site's point ids, read whole after many questions (vertex_of).
-  static constexpr std::size_t kQuestionsBeforeReading = 256;
-  mutable std::size_t questions = 0;
-  mutable std::optional<std::unordered_map<std::string, std::int64_t, IdHash, std::equal_to<>>> fid_of_id;
   std::uint64_t generation = 0;
   bool at_current = true;  // False after a look at another version.
   bool journaled = false;
@@ -160,6 +151,7 @@ struct Session::Memory final : editing::KeyDirectory {
         if (fid_of_vertex[v] <= 0) return v;
         largest = std::max(largest, fid_of_vertex[v]), ++live;
       }
+    largest_fid_at_opening = largest;
     if (std::uint64_t(largest) <= 4 * std::uint64_t(live) + 65536) {
       vertex_of_fid.assign(std::size_t(largest) + 1, 0xFFFFFFFFu);
       for (std::uint32_t v = 0; v < t.vertex_slot_count(); ++v)
@@ -188,28 +180,28 @@ struct Session::Memory final : editing::KeyDirectory {
     return it->second;
   }
 
-  // editing::KeyDirectory, for the vertices at opening. The editor keeps
-  // every answer, so a key is asked at most once; a script that names many
-  // of the site's ids, or many new ones, has the whole id index read in one
-  // pass instead, once it has asked about a quarter as many keys as the site
-  // has points (the pass then costs no more than the queries so far).
+  // editing::KeyDirectory, for the vertices at opening: a question is a
+  // query of the id index, and the list (which the editor asks for once it
+  // has asked about many ids) one pass over it. Edits since opening have
+  // written rows of their own, whose ids the editor knows (it asks the
+  // directory about no id it has edited): a moved point's row keeps its
+  // fid, an added one's lies past every fid at opening and is passed over.
   VertexId vertex_of(const editing::PointKey& key) const override {
-    if (!fid_of_id && ++questions > kQuestionsBeforeReading + tin.size() / 4) {
-      fid_of_id.emplace();
-      fid_of_id->reserve(site.largest_point_fid());
-      site.read_point_ids([&](std::int64_t fid, std::string_view id) { fid_of_id->emplace(id, fid); });
-    }
-    std::optional<std::int64_t> fid;
-    if (!fid_of_id) {
-      fid = site.fid_of(std::string(key.view()));
-    } else if (const auto it = fid_of_id->find(key.view()); it != fid_of_id->end()) {
-      fid = it->second;
-    }
+    const std::optional<std::int64_t> fid = site.fid_of(std::string(key.view()));
     if (!fid) return VertexId::none();
-    const std::optional<std::uint32_t> v = vertex_of_stored_fid(*fid);
+    return vertex_at_opening(*fid, key.view());
+  }
+  bool each_key(const std::function<void(std::string_view, VertexId)>& visit) const override {
+    site.read_point_ids([&](std::int64_t fid, std::string_view id) {
+      if (fid <= largest_fid_at_opening) visit(id, vertex_at_opening(fid, id));
+    });
+    return true;
+  }
+  VertexId vertex_at_opening(std::int64_t fid, std::string_view id) const {
+    const std::optional<std::uint32_t> v = vertex_of_stored_fid(fid);
     if (!v)
-      throw SiteError(SiteError::Kind::bad_file, site.name() + ": the file is corrupt (point '" +
-                                                     std::string(key.view()) + "' is not in the stored TIN)");
+      throw SiteError(SiteError::Kind::bad_file, site.name() + ": the file is corrupt (point '" + std::string(id) +
+                                                     "' is not in the stored TIN)");
     return VertexId(*v);
   }
   editing::PointKey key_of(VertexId v) const override {

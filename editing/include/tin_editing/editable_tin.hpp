@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <span>
@@ -64,6 +65,16 @@ class KeyDirectory {
   // The key and the row of a vertex the TIN had when it was adopted.
   virtual PointKey key_of(VertexId v) const = 0;
   virtual std::uint64_t row_of(VertexId v) const = 0;
+  // Calls visit(key, vertex) for every key the TIN had at adoption, and
+  // returns true; or returns false, calling nothing, when the directory
+  // cannot list its keys (the editor then keeps asking them one by one).
+  // The editor lists them once it has asked about many keys: a script that
+  // names most of a site's points, or many new ones, costs one pass over the
+  // keys instead of a question each.
+  virtual bool each_key(const std::function<void(std::string_view key, VertexId v)>& visit) const {
+    (void)visit;
+    return false;
+  }
 };
 
 class EditableTin {
@@ -191,6 +202,14 @@ class EditableTin {
   mutable KeyIndex vertex_of_key_;
   mutable bool key_index_ready_ = true;
   const KeyDirectory* directory_ = nullptr;
+  // The directory is listed (KeyDirectory::each_key) once it has been asked
+  // about a quarter as many keys as the TIN has points, plus this many; from
+  // then on every key of the adoption is in the index, and a key that is
+  // not names no point, without a question.
+  static constexpr std::size_t kQuestionsBeforeListing = 256;
+  mutable std::size_t directory_questions_ = 0;
+  mutable bool directory_listed_ = false;
+  bool list_directory() const;
   // Key and row by handle, kept after removal, from handle named_from_ on
   // (the ones before are the directory's). Side by side, so that naming an
   // inserted vertex writes one record.
