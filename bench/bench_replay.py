@@ -21,7 +21,9 @@ Printed, each the best of the rounds:
   against the whole command;
 - `tin session apply` of the same script on a site made from the base
   points (`tin session create`, timed apart): the edits as one version of a
-  survey site, its GeoPackage layers and R-trees rewritten.
+  survey site, its GeoPackage layers and R-trees rewritten;
+- the peak resident set of the replay, the create and the apply, each
+  command's own (wait4's, as /usr/bin/time -v reports it).
 
 usage: bench_replay.py [--bin build/bin] [--reps 3] [--dir /tmp/tin-bench-replay]
                        [--json bench-replay.json] [--quick]
@@ -33,6 +35,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -57,14 +60,29 @@ def run_peers(bench_dynamic, directory, quick, round_index):
     return {key: found[label] for key, label in wanted.items()}
 
 
+def run_measured(command):
+    """Runs a command to its end: its standard output, its wall time, and its own peak resident set in
+    MiB (from wait4, as /usr/bin/time -v reports it)."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        start = time.monotonic()
+        child = subprocess.Popen(command, stdout=out, stderr=err)
+        _, status, usage = os.wait4(child.pid, 0)
+        wall = time.monotonic() - start
+        child.returncode = os.waitstatus_to_exitcode(status)  # Reaped here: Popen must not wait again.
+        out.seek(0)
+        err.seek(0)
+        if child.returncode != 0:
+            sys.exit(f"bench_replay.py: {' '.join(command)}: exit {child.returncode}: {err.read().decode().strip()}")
+        return out.read().decode(), wall, usage.ru_maxrss / 1024  # ru_maxrss is in KiB on Linux.
+
+
 def run_replay(tin, directory):
     command = [tin, "replay", os.path.join(directory, "steady.txt"), "--base", os.path.join(directory, "base.xyz"),
                "-o", os.path.join(directory, "out.ply"), "--stats"]
-    start = time.monotonic()
-    result = subprocess.run(command, check=True, capture_output=True, text=True)
-    wall = time.monotonic() - start
-    stats = json.loads(result.stdout)
+    out, wall, peak = run_measured(command)
+    stats = json.loads(out)
     stats["wall_s"] = wall
+    stats["peak_rss_mib"] = peak
     return stats
 
 
@@ -75,14 +93,10 @@ def run_session(tin, directory):
     for suffix in ("", "-wal", "-shm"):
         if os.path.exists(site + suffix):
             os.remove(site + suffix)
-    start = time.monotonic()
-    subprocess.run([tin, "session", "create", site, "--from", os.path.join(directory, "base.xyz")], check=True,
-                   capture_output=True)
-    create_s = time.monotonic() - start
-    start = time.monotonic()
-    subprocess.run([tin, "session", "apply", site, os.path.join(directory, "steady.txt")], check=True,
-                   capture_output=True)
-    return {"create_s": create_s, "apply_s": time.monotonic() - start}
+    _, create_s, create_peak = run_measured([tin, "session", "create", site, "--from", os.path.join(directory, "base.xyz")])
+    _, apply_s, apply_peak = run_measured([tin, "session", "apply", site, os.path.join(directory, "steady.txt")])
+    return {"create_s": create_s, "apply_s": apply_s, "create_peak_rss_mib": create_peak,
+            "apply_peak_rss_mib": apply_peak}
 
 
 def main():
@@ -113,15 +127,17 @@ def main():
               f"{peers['walk_journal_ns']:.0f}; replay edits {1e9 * replay['edits_s'] / replay['commands']:.0f} "
               f"ns/edit, read {replay['read_s']:.3f} s, names {replay['names_s']:.3f} s, "
               f"base {replay['base_s']:.3f} s, write {replay['write_s']:.3f} s, wall {replay['wall_s']:.3f} s; "
-              f"session create {session['create_s']:.3f} s, apply {session['apply_s']:.3f} s",
+              f"session create {session['create_s']:.3f} s, apply {session['apply_s']:.3f} s; peak resident "
+              f"replay {replay['peak_rss_mib']:.0f} MiB, apply {session['apply_peak_rss_mib']:.0f} MiB",
               flush=True)
 
     edits = rounds[0]["replay"]["commands"]
     best = {key: min(r["peers"][key] for r in rounds) for key in rounds[0]["peers"]}
     for key in ("read_s", "names_s", "base_s", "edits_s", "write_s", "wall_s"):
         best[key] = min(r["replay"][key] for r in rounds)
-    for key in ("create_s", "apply_s"):
+    for key in ("create_s", "apply_s", "create_peak_rss_mib", "apply_peak_rss_mib"):
         best["session_" + key] = min(r["session"][key] for r in rounds)
+    best["peak_rss_mib"] = min(r["replay"]["peak_rss_mib"] for r in rounds)
     replay_edit_ns = 1e9 * best["edits_s"] / edits
     hierarchy_s = best["hierarchy_ns"] * edits * 1e-9
     ratios = {
@@ -140,6 +156,8 @@ def main():
     print(f"  tin session apply      {best['session_apply_s']:.3f} s for the script as one version of a site "
           f"(its create from the base points {best['session_create_s']:.3f} s): "
           f"{ratios['session_apply_over_replay_command']:.2f}x tin replay's command")
+    print(f"  peak resident set      tin replay {best['peak_rss_mib']:.0f} MiB, tin session apply "
+          f"{best['session_apply_peak_rss_mib']:.0f} MiB (create {best['session_create_peak_rss_mib']:.0f} MiB)")
     print(f"  hierarchy / replay's edits   {ratios['hierarchy_over_replay_edits']:.2f}")
     print(f"  hierarchy / the whole command {ratios['hierarchy_over_replay_command']:.2f}")
     with open(args.json, "w") as f:
