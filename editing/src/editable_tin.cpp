@@ -225,13 +225,18 @@ EditResult EditableTin::remove(const PointKey& key) {
 
 std::size_t EditableTin::remove_each(std::span<const PointKey> keys) {
   // The keys' vertices are looked up first, in one pass whose misses
-  // overlap; a key listed twice names a vertex already gone by its second
-  // turn, which the core passes over.
+  // overlap (each key's slot fetched kKeysAhead keys before); a key listed
+  // twice names a vertex already gone by its second turn, which the core
+  // passes over. The slots are fetched again as the removals clear them.
   std::vector<VertexId> victims;
   victims.reserve(keys.size());
-  for (const PointKey& key : keys) victims.push_back(vertex_of(key));
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (k + kKeysAhead < keys.size()) prefetch_key(keys[k + kKeysAhead].view());
+    victims.push_back(vertex_of(keys[k]));
+  }
   begin_batch();
   const std::size_t removed = tin_.remove_each(victims, [&](std::size_t i) {
+    if (i + kKeysAhead < keys.size()) prefetch_key(keys[i + kKeysAhead].view());
     notify();
     pending_.push_back({keys[i], victims[i], VertexId::none()});
     set_key(keys[i], VertexId::none());
