@@ -281,6 +281,9 @@ void steady_state(std::size_t n, std::size_t m, bool walk_only) {
   report(name, "ours (walk + journal + change lists)", core_ns, core_note);
   const double editor_ns = best_of([&] {
     tin::editing::EditableTin editor({.locate = tin::LocateMethod::walk});
+    // An observer, as the VTK filter's mirror is: the editor records each
+    // update's changes only while one follows them.
+    editor.set_update_observer([](void*, const tin::Triangulation&, bool) {}, nullptr);
     std::vector<tin::editing::KeyedPoint> keyed(n);
     for (std::size_t i = 0; i < n; ++i) keyed[i] = {base_keys[i], base[i], 0.0, i};
     editor.load(keyed);

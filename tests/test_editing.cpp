@@ -272,6 +272,27 @@ TEST(EditableTin, AnAdoptedTinListsItsDirectoryOnceAfterManyQuestions) {
   EXPECT_TRUE(adopted.triangulation().validate().ok);
 }
 
+// The core records an update's changes only while an observer follows them.
+TEST(EditableTin, ChangesAreRecordedWhileAnObserverIsSet) {
+  EditableTin tin({.locate = LocateMethod::walk});
+  std::vector<KeyedPoint> start;
+  for (int k = 0; k < 12; ++k) start.push_back({"s" + std::to_string(k), {double(k % 4) + 0.25 * (k / 4), double(k / 4)}, 0, 0});
+  tin.load(start);
+  ASSERT_TRUE(tin.add({"a", {1.5, 0.5}, 0, 0}));
+  EXPECT_TRUE(tin.triangulation().last_update().added.empty());
+  MeshMirror mirror;
+  tin.set_update_observer(&MeshMirror::follow, &mirror);
+  mirror.rebuild(tin.triangulation());
+  ASSERT_TRUE(tin.add({"b", {2.5, 1.5}, 0, 0}));
+  EXPECT_FALSE(tin.triangulation().last_update().added.empty());
+  EXPECT_FALSE(tin.triangulation().last_update().removed.empty());
+  EXPECT_EQ(triangles_of(tin.triangulation(), mirror), triangles_of(tin.triangulation()));
+  tin.set_update_observer(nullptr, nullptr);
+  ASSERT_TRUE(tin.remove("b"));
+  EXPECT_TRUE(tin.triangulation().last_update().added.empty());
+  EXPECT_TRUE(tin.triangulation().last_update().removed.empty());
+}
+
 TEST(EditableTin, MoveIsOneVersionAndUndoBringsTheOldPointBack) {
   EditableTin tin;
   tin.add({"a", {0, 0}, 1, 0});

@@ -6,15 +6,22 @@
 namespace tin::editing {
 
 namespace {
-Options recording_changes(Options options) {
-  options.record_changes = true;
+// Changes are recorded while an observer follows them (set_update_observer).
+Options recording_no_changes(Options options) {
+  options.record_changes = false;
   return options;
 }
 }  // namespace
 
 EditableTin::EditableTin(Options options)
-    : options_(recording_changes(options)), tin_(options_) {
+    : options_(recording_no_changes(options)), tin_(options_) {
   versions_.push_back({tin_.version(), 0});
+}
+
+void EditableTin::set_update_observer(UpdateObserver observer, void* context) {
+  observer_ = observer;
+  observer_context_ = context;
+  tin_.set_record_changes(observer != nullptr);
 }
 
 std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
@@ -37,7 +44,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
   std::vector<double> z(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) xy[i] = points[i].xy, z[i] = points[i].z;
   const BatchResult batch = tin_.insert_batch(xy, z, InsertionOrder::automatic, progress);
-  tin_.set_record_changes(true);
+  tin_.set_record_changes(observer_ != nullptr);
   tin_.reset_history(options_.max_versions);
   std::vector<std::size_t> duplicates;
   duplicates.reserve(batch.duplicates.size());
@@ -53,7 +60,7 @@ std::vector<std::size_t> EditableTin::load(std::span<const KeyedPoint> points,
 
 void EditableTin::adopt(Triangulation tin, const KeyDirectory& directory) {
   tin_ = std::move(tin);
-  tin_.set_record_changes(true);
+  tin_.set_record_changes(observer_ != nullptr);
   tin_.reset_history(options_.max_versions);
   vertex_of_key_.clear();
   key_index_ready_ = true;

@@ -80,8 +80,10 @@ class KeyDirectory {
 class EditableTin {
  public:
   // `options.max_versions` bounds the core's journal and so the editor's
-  // history; `options.record_changes` is forced on (adapters mirror the mesh
-  // from it).
+  // history; `options.record_changes` is not taken: the core records each
+  // update's changes (Triangulation::last_update) while an update observer
+  // is set, which follows them, and not otherwise (a survey session reads
+  // the written slots instead, and saves their cost).
   explicit EditableTin(Options options = {});
 
   // Starts afresh from a point set: one batch build, no history. Points whose
@@ -153,11 +155,9 @@ class EditableTin {
   // that it can follow an edit made of several: `rebuilt` after a load (the
   // mesh is new: start from it whole; last_update() is empty), else the
   // update's last_update().
+  // Set between edits; a null observer stops the recording of changes.
   using UpdateObserver = void (*)(void* context, const Triangulation&, bool rebuilt);
-  void set_update_observer(UpdateObserver observer, void* context) {
-    observer_ = observer;
-    observer_context_ = context;
-  }
+  void set_update_observer(UpdateObserver observer, void* context);
 
  private:
   struct KeyChange {
