@@ -257,11 +257,11 @@ struct Session::Edit {
 
 namespace {
 
-// What an edit changed, net: the points (with their fids before) and the
-// triangles (as vertex triples).
-// A point the commands touch. The id is the commands' own and the states
-// are the state cache's (its entries stay where they are as it grows): a
-// long script touches 10^6 points, and copies of both cost 200 bytes each.
+// A point the commands touch, as it was before the edit (with its fid) and
+// as it is after: what the edit changed of it, net. The id is the commands'
+// own and the states are the state cache's (its entries stay where they are
+// as it grows): a long script touches 10^6 points, and copies of both cost
+// 200 bytes each.
 struct TouchedPoint {
   std::string_view id;
   const PointState* before = nullptr;  // Null: no point had the id.
