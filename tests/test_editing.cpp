@@ -241,7 +241,7 @@ TEST(EditableTin, AnAdoptedTinListsItsDirectoryOnceAfterManyQuestions) {
     ASSERT_TRUE(tin->remove("s2"));
     ASSERT_TRUE(tin->move({"s3", {0.125, 0.375}, 9, 9}));
     ASSERT_TRUE(tin->add({"n0", {0.625, 0.875}, 1, 500}));
-    ASSERT_TRUE(tin->undo());  // Brings s3 back where it was, and n0 leaves.
+    ASSERT_TRUE(tin->undo());  // n0 leaves again; s3 stays moved.
     ASSERT_TRUE(tin->move({"s4", {0.375, 0.125}, 8, 8}));
   }
   // Questions about new keys: each one is asked until the list is made.

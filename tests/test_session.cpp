@@ -443,7 +443,7 @@ TEST(Session, AScriptThatRewritesMostOfTheSiteKeepsItsLayersAndIndexWhole) {
 // Lines that leave a point as it was (a move to where it is, its removal and
 // an add at the same place, an add of a new id and its removal) change no
 // point, and a point named by several lines changes once: the summary and
-// the version count each point once, and the points keep their rows.
+// the version count each point once, and the site holds the result.
 TEST(Session, AScriptThatPutsPointsBackChangesOnlyWhatMoved) {
   TempDir dir("back");
   const fs::path site = dir.path / "site.gpkg";
