@@ -475,6 +475,32 @@ TEST(Session, AScriptThatPutsPointsBackChangesOnlyWhatMoved) {
   expect_site_holds(site, model, "the points put back");
 }
 
+// The triangles an edit made and destroyed again cancel: a point added and
+// removed in one script leaves the triangles around it as they were, in
+// whatever slots, and the version names no triangle as removed or added.
+// A later add in the same script counts only the triangles it changed net.
+TEST(Session, TrianglesMadeAndDestroyedInOneScriptCancel) {
+  TempDir dir("cancel");
+  const fs::path site = dir.path / "site.gpkg";
+  Model model;
+  for (int i = 0; i < 30; ++i) model[std::to_string(i + 1)] = {double(i % 6) * 2 + 0.125 * i, double(i / 6) * 2, 1.0};
+  const io::PointTable first = table_of(model);
+  Session::create(site, {&first, "first.txt", std::nullopt, "create"});
+  Session s(site);
+  const EditSummary back = s.apply("add t 5.1 4.9 1\nremove t\nadd w 3.1 2.9 2\nremove w\n", "back.txt", "apply");
+  EXPECT_EQ(back.added + back.removed + back.moved, 0u);
+  EXPECT_EQ(back.triangles_removed, 0u);
+  EXPECT_EQ(back.triangles_added, 0u);
+  expect_site_holds(site, model, "added and taken back");
+  // A point inside the hull splits its triangle and flips some edges:
+  // Euler's formula gives two more triangles net, which is all the count is.
+  const EditSummary kept = s.apply("add t 5.1 4.9 1\nremove t\nadd u 5.1 4.9 3\n", "kept.txt", "apply");
+  model["u"] = {5.1, 4.9, 3};
+  EXPECT_EQ(kept.added, 1u);
+  EXPECT_EQ(kept.triangles_added, kept.triangles_removed + 2);
+  expect_site_holds(site, model, "one added");
+}
+
 // A session that has edited the site and then meets a script naming many
 // ids lists the site's ids (the editor's KeyDirectory::each_key): the rows
 // its own edits wrote are not the opening's and are passed over, and the ids

@@ -37,13 +37,55 @@ std::array<VertexId, 3> canonical(std::array<VertexId, 3> t) {
   return t;
 }
 
-struct TripleHash {
-  std::size_t operator()(const std::array<VertexId, 3>& t) const {
+// The finite triangles an edit destroyed and made, net: per triangle (its
+// corners from the smallest handle) the times it was made less the times it
+// was destroyed, so that one made and destroyed again within the edit
+// cancels. A flat table with linear probing, sized once for the triangles
+// it will meet: a node map allocated a node for each of the 4·10^5 corner
+// triples of a long script's edit, a tenth of the edit's own time.
+class NetTriangles {
+ public:
+  using Corners = std::array<VertexId, 3>;
+
+  // Room for `triangles` distinct ones, the table at most half full.
+  explicit NetTriangles(std::size_t triangles)
+      : mask_(std::bit_ceil(std::max<std::size_t>(2 * triangles, 16)) - 1), entries_(mask_ + 1) {}
+
+  void add(const Corners& corners, int delta) {
+    for (std::size_t at = hash(corners) & mask_;; at = (at + 1) & mask_) {
+      Entry& entry = entries_[at];
+      if (entry.corners[0].is_none()) {
+        entry = {corners, delta};
+        return;
+      }
+      if (entry.corners == corners) {
+        entry.count += delta;
+        return;
+      }
+    }
+  }
+  // Each triangle with a count other than zero, in the table's order (which
+  // depends only on the corners met and the order they were met in).
+  template <class Visit>
+  void each(Visit visit) const {
+    for (const Entry& entry : entries_)
+      if (!entry.corners[0].is_none() && entry.count != 0) visit(entry.corners, entry.count);
+  }
+
+ private:
+  struct Entry {
+    Corners corners{VertexId::none(), VertexId::none(), VertexId::none()};
+    int count = 0;
+  };
+  static std::size_t hash(const Corners& t) {
     std::uint64_t h = t[0].value();
     h = h * 0x9E3779B97F4A7C15ull ^ t[1].value();
     h = h * 0x9E3779B97F4A7C15ull ^ t[2].value();
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    h *= 0x9E3779B97F4A7C15ull;
+    return static_cast<std::size_t>(h ^ (h >> 32));
   }
+  std::size_t mask_;
+  std::vector<Entry> entries_;
 };
 
 bool valid_id(const std::string& id) {
@@ -563,17 +605,18 @@ EditSummary Session::run_edit(Edit& edit) {
     // The finite triangles, net, from the slots the edit wrote: a slot's
     // stored corners died, its corners now were made (a triangle made and
     // destroyed again within the edit cancels).
-    std::unordered_map<std::array<VertexId, 3>, int, TripleHash> net;
+    std::optional<NetTriangles> net;  // Made by the last take_triangles(), which counts.
     auto take_triangles = [&](bool count) {
       const Triangulation& t = m.tin.triangulation();
       const std::vector<TriangleId> written = distinct_in_order(m.tin.take_written_slots(), t.triangle_slot_count());
       if (m.stored_corners.size() < t.triangle_slot_count())
         m.stored_corners.resize(t.triangle_slot_count(), {VertexId::none(), VertexId::none(), VertexId::none()});
+      if (count) net.emplace(2 * written.size());  // A stored and a new triangle a slot.
       for (TriangleId slot : written) {
         std::array<VertexId, 3>& stored = m.stored_corners[slot.value()];
         const std::array<VertexId, 3> now = corners_of(t, slot.value());
-        if (count && is_finite(stored)) --net[canonical(stored)];
-        if (count && is_finite(now)) ++net[canonical(now)];
+        if (count && is_finite(stored)) net->add(canonical(stored), -1);
+        if (count && is_finite(now)) net->add(canonical(now), +1);
         stored = now;
       }
       m.written_slots.insert(m.written_slots.end(), written.begin(), written.end());
@@ -616,7 +659,7 @@ EditSummary Session::run_edit(Edit& edit) {
       points_written += t.changed();
     }
     std::size_t triangles_removed = 0, triangles_added = 0;
-    for (const auto& [t, count] : net) triangles_removed += count < 0, triangles_added += count > 0;
+    net->each([&](const std::array<VertexId, 3>&, int count) { triangles_removed += count < 0, triangles_added += count > 0; });
     const std::size_t triangles_written = triangles_removed + triangles_added;
     // A layer the edit rewrites a large part of (a quarter of its rows or
     // more: a day's import, a long script) is written without its R-tree,
@@ -680,11 +723,12 @@ EditSummary Session::run_edit(Edit& edit) {
     } else if (edit.write) {
       std::vector<std::array<VertexId, 3>> added;
       added.reserve(triangles_added);
-      for (const auto& [t, count] : net)
+      net->each([&](const std::array<VertexId, 3>& t, int count) {
         if (count < 0)
           site_.delete_triangle(fids_of(t));
-        else if (count > 0)
+        else
           added.push_back(t);
+      });
       insert_triangles(added);
     }
     if (reindex_points) site_.index_layer("points");
