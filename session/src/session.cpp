@@ -42,7 +42,8 @@ std::array<VertexId, 3> canonical(std::array<VertexId, 3> t) {
 // was destroyed, so that one made and destroyed again within the edit
 // cancels. A flat table with linear probing, sized once for the triangles
 // it will meet: a node map allocated a node for each of the 4·10^5 corner
-// triples of a long script's edit, a tenth of the edit's own time.
+// triples that a long script's edit meets (2.8% of its samples, besides
+// their share of malloc and free; the table takes 1.1%).
 class NetTriangles {
  public:
   using Corners = std::array<VertexId, 3>;
