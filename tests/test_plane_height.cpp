@@ -125,9 +125,15 @@ TEST(PlaneHeight, BoundsHoldNearlyCollinear) {
     for (int k = static_cast<int>(random() % 6); k > 0; --k) c.y = std::nextafter(c.y, random() % 2 ? 2.0 : -2.0);
     const Point2 d{uniform(random, 0, 1), uniform(random, 0, 1)};
     if (!check(a, b, c, d, tally)) break;
+    // And d beside the segment a-b, within its length of it, as a removed
+    // vertex lies beside its ears: there the orientation's products about d
+    // are as small as the triangle's own, and its cheaper bound proves some.
+    const double along = uniform(random, 0, 1), off = uniform(random, -1, 1);
+    const Point2 beside{a.x + along * (b.x - a.x) - off * (b.y - a.y), a.y + along * (b.y - a.y) + off * (b.x - a.x)};
+    if (!check(a, b, c, beside, tally)) break;
   }
-  EXPECT_GT(tally.proven + tally.not_convex, 1000);
-  EXPECT_GT(tally.unproven, 100);  // Exactly collinear ones prove nothing.
+  EXPECT_GT(tally.proven + tally.not_convex, 2000);
+  EXPECT_GT(tally.unproven, 200);  // Exactly collinear ones prove nothing.
 }
 
 // Integer lattice points (every four of a square cocircular: exact ties),

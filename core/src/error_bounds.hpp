@@ -20,6 +20,10 @@ constexpr double kCcwErrBoundC = (9.0 + 64.0 * kEpsilon) * kEpsilon * kEpsilon;
 constexpr double kIccErrBoundA = (10.0 + 96.0 * kEpsilon) * kEpsilon;
 constexpr double kIccErrBoundB = (4.0 + 48.0 * kEpsilon) * kEpsilon;
 constexpr double kIccErrBoundC = (44.0 + 576.0 * kEpsilon) * kEpsilon * kEpsilon;
+// Not Shewchuk's: the orientation of three points as the sum of their three
+// cross products relative to a fourth (plane_height.hpp derives it), as a
+// multiple of the six products' magnitudes.
+constexpr double kCrossSumErrBound = 8.0 * kEpsilon;
 
 // ---------------------------------------------------------------------------
 // Range guards.

@@ -267,13 +267,12 @@ void Triangulation::fetch_star_ahead(VertexId p, int depth) const {
 // star only, are prefetched as each star triangle is read, and used later.
 void Triangulation::gather_star(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
-  auto& gamma = scratch.gamma;
-  auto& fan = scratch.fan;
-  auto& outer = scratch.outer;
-  auto& back = scratch.back;  // The clockwise half: (triangle, its gamma vertex, its outer neighbour).
-  gamma.clear();
-  fan.clear();
-  outer.clear();
+  // Each half as (triangle, its gamma vertex, its outer neighbour), written
+  // into gamma, fan and outer at the end: their elements' push_back is one
+  // shared, out-of-line function, a call for each of 3k values.
+  auto& ahead_steps = scratch.ahead;  // Counter-clockwise from p's triangle, which it starts with.
+  auto& back = scratch.back;          // Clockwise, the last of Gamma first.
+  ahead_steps.clear();
   back.clear();
   // Star triangle (p, g, g') with p at index k: g = v[k + 1], the next one
   // counter-clockwise across the edge opposite g, the one before across the
@@ -294,9 +293,7 @@ void Triangulation::gather_star(VertexId p) {
     const TriangleRecord& record = triangles_[start.value()];
     const int k = corner_of_p(record);
     visit(record, k);
-    gamma.push_back(record.vertices[(k + 1) % 3]);
-    fan.push_back(start);
-    outer.push_back(record.neighbours[k]);
+    ahead_steps.push_back({start, record.vertices[(k + 1) % 3], record.neighbours[k]});
     forward = record.neighbours[(k + 1) % 3];
     backward = record.neighbours[(k + 2) % 3];
   }
@@ -304,9 +301,7 @@ void Triangulation::gather_star(VertexId p) {
     const TriangleRecord& ahead = triangles_[forward.value()];
     const int i = corner_of_p(ahead);
     visit(ahead, i);
-    gamma.push_back(ahead.vertices[(i + 1) % 3]);
-    fan.push_back(forward);
-    outer.push_back(ahead.neighbours[i]);
+    ahead_steps.push_back({forward, ahead.vertices[(i + 1) % 3], ahead.neighbours[i]});
     if (forward == backward) break;  // The one triangle left.
     const TriangleRecord& behind = triangles_[backward.value()];
     const int j = corner_of_p(behind);
@@ -316,11 +311,19 @@ void Triangulation::gather_star(VertexId p) {
     if (forward == backward) break;  // The two halves met.
     backward = behind.neighbours[(j + 2) % 3];
   }
-  for (std::size_t b = back.size(); b-- > 0;) {
-    fan.push_back(back[b].triangle);
-    gamma.push_back(back[b].vertex);
-    outer.push_back(back[b].outer);
-  }
+  const std::size_t k = ahead_steps.size() + back.size();
+  scratch.gamma.resize(k);
+  scratch.fan.resize(k);
+  scratch.outer.resize(k);
+  std::size_t at = 0;
+  auto put = [&](const RemovalScratch::StarStep& step) {
+    scratch.fan[at] = step.triangle;
+    scratch.gamma[at] = step.vertex;
+    scratch.outer[at] = step.outer;
+    ++at;
+  };
+  for (const RemovalScratch::StarStep& step : ahead_steps) put(step);
+  for (std::size_t b = back.size(); b-- > 0;) put(back[b]);
 }
 
 TriangleId Triangulation::slot_of_triangle(const std::array<VertexId, 3>& corners) const {

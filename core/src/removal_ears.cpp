@@ -89,24 +89,28 @@ bool Triangulation::star_delaunay_by_ears(VertexId p) {
   const int k = static_cast<int>(gamma.size());
   assert(k <= kMaxEarDegree);
   const FramePredicates predicates(points_);
-  scratch.cells.clear();
 
   // The remaining polygon, as positions in gamma; and for the polygon edge
   // from each position to the next, the cell already on its inner side (and
   // that cell's corner opposite it), or -1 on an edge of Gamma.
   struct Side {
-    int cell = -1, corner = -1;
+    int cell, corner;
   };
   std::array<int, kMaxEarDegree> polygon;
   std::array<Side, kMaxEarDegree> inner;
   int m = k;
-  for (int i = 0; i < k; ++i) polygon[i] = i;
+  for (int i = 0; i < k; ++i) polygon[i] = i, inner[i] = {-1, -1};
+  scratch.cells.resize(k - 2);  // As many as a triangulated k-gon has, written in turn.
+  int cell_count = 0;
+  auto before = [&](int i) { return i == 0 ? m - 1 : i - 1; };  // Neighbours in the remaining polygon.
+  auto after = [&](int i) { return i + 1 == m ? 0 : i + 1; };
   // A cell (a, b, c) whose edges a-b and b-c are edges of the polygon; its
   // edge c-a is one too when `closes` (the last triangle), else it is the
-  // diagonal that the polygon now runs along from a to c.
-  auto add_cell = [&](int a, int b, int c, bool closes) {
-    const int cell = static_cast<int>(scratch.cells.size());
-    scratch.cells.push_back({{a, b, c}, {-1, -1, -1}});
+  // diagonal that the polygon now runs along from a to c, with p on the
+  // side `side_of_p` of c->a where that is known.
+  auto add_cell = [&](int a, int b, int c, bool closes, std::int8_t side_of_p = RemovalScratch::kSideUnknown) {
+    const int cell = cell_count++;
+    scratch.cells[cell] = {{a, b, c}, {-1, -1, -1}};
     auto join = [&](int from, int corner) {  // The polygon edge from `from`, opposite `corner` of the cell.
       const Side side = inner[from];
       scratch.cells[cell].across[corner] = side.cell;
@@ -114,38 +118,53 @@ bool Triangulation::star_delaunay_by_ears(VertexId p) {
     };
     join(a, 2);
     join(b, 0);
-    if (closes)
+    if (closes) {
       join(c, 1);
-    else
+    } else {
+      scratch.cells[cell].side_of_p[1] = side_of_p;
       inner[a] = {cell, 1};
+    }
   };
 
   // Gamma's finite vertices relative to p, and each ear's priority (by the
   // position of its middle vertex): +infinity, tried last, for an ear with a
-  // frame vertex or one that does not seem to turn left.
+  // frame vertex or one that does not seem to turn left. Each edge of the
+  // remaining polygon keeps its cross (by the position it starts from), so
+  // an ear's estimate computes only that of its closing diagonal c-a, which
+  // is the polygon's edge from a once the ear is cut.
   constexpr double kLast = std::numeric_limits<double>::infinity();
   const Point2 centre = points_[p.value()];
   std::array<RelativePoint, kMaxEarDegree> relative;
+  std::array<RelativeCross, kMaxEarDegree> edge_cross, closing_cross;
   std::array<double, kMaxEarDegree> priority, priority_low, priority_high;
-  bool finite = true;  // No frame vertex in Gamma.
+  bool finite = true;  // No frame vertex in Gamma: then no position needs the test.
   for (int i = 0; i < k; ++i) {
     if (is_frame(gamma[i]))
       finite = false;
     else
       relative[i] = relative_to(points_[gamma[i].value()], centre);
   }
+  auto frame_at = [&](int position) { return !finite && is_frame(gamma[position]); };
+  for (int i = 0, next = 1; i < k; ++i, next = next + 1 == k ? 0 : next + 1)
+    if (!frame_at(i) && !frame_at(next)) edge_cross[i] = cross_of(relative[i], relative[next]);
   auto estimate = [&](int a, int b, int c) {
-    if (is_frame(gamma[a]) || is_frame(gamma[b]) || is_frame(gamma[c])) {
+    if (frame_at(a) || frame_at(c)) {
       priority[b] = kLast;
       return;
     }
-    const PlaneHeight height = plane_height_over(points_[gamma[a].value()], points_[gamma[b].value()],
-                                                 points_[gamma[c].value()], relative[a], relative[b], relative[c]);
+    closing_cross[b] = cross_of(relative[c], relative[a]);
+    if (frame_at(b)) {
+      priority[b] = kLast;
+      return;
+    }
+    const PlaneHeight height =
+        plane_height_over(points_[gamma[a].value()], points_[gamma[b].value()], points_[gamma[c].value()],
+                          relative[a], relative[b], relative[c], edge_cross[a], edge_cross[b], closing_cross[b]);
     priority[b] = height.estimate;
     priority_low[b] = height.low;
     priority_high[b] = height.high;
   };
-  for (int i = 0; i < k; ++i) estimate((i + k - 1) % k, i, (i + 1) % k);
+  for (int i = 0; i < k; ++i) estimate(i == 0 ? k - 1 : i - 1, i, i + 1 == k ? 0 : i + 1);
 
   // Whether the ear at polygon[j] provably has the lowest plane over p of
   // all the polygon's convex ears (a Gamma with a frame vertex has ears with
@@ -161,14 +180,14 @@ bool Triangulation::star_delaunay_by_ears(VertexId p) {
   // vertex lies in its circle. The others are tried nearest the ear first
   // (from both sides): a vertex in its circle is most often one next to it.
   auto ear_is_delaunay = [&](int j) {
-    const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
+    const int a = polygon[before(j)], b = polygon[j], c = polygon[after(j)];
     if (predicates.orient(gamma[a], gamma[b], gamma[c]) != Sign::positive) return false;
     for (int low = j + 2, high = j + m - 2; low <= high; ++low, --high) {
       for (const int at : {low, high}) {
         const int d = polygon[at % m];
         // A frame vertex lies in no finite circle, and with at most one frame
         // vertex in Gamma an ear tested against one is finite.
-        if (!is_frame(gamma[d]) &&
+        if (!frame_at(d) &&
             predicates.in_circle(gamma[a], gamma[b], gamma[c], points_[gamma[d].value()]) == Sign::positive)
           return false;
         if (low == high) break;
@@ -180,7 +199,7 @@ bool Triangulation::star_delaunay_by_ears(VertexId p) {
   std::array<bool, kMaxEarDegree> tried{};  // By position: rejected since the last cut.
   while (m > 3) {
     const int q0 = polygon[0], q1 = polygon[1], q2 = polygon[2], q3 = polygon[3];
-    if (m == 4 && !is_frame(gamma[q0]) && !is_frame(gamma[q1]) && !is_frame(gamma[q2]) && !is_frame(gamma[q3])) {
+    if (m == 4 && !frame_at(q0) && !frame_at(q1) && !frame_at(q2) && !frame_at(q3)) {
       if (splits_at_first(predicates, gamma[q0], gamma[q1], gamma[q2], gamma[q3])) {
         add_cell(q0, q1, q2, false);
         add_cell(q2, q3, q0, true);
@@ -194,23 +213,39 @@ bool Triangulation::star_delaunay_by_ears(VertexId p) {
     for (int i = 0; i < m; ++i)
       if (!tried[polygon[i]] && (j == m || priority[polygon[i]] < priority[polygon[j]])) j = i;
     if (j == m) return false;  // Not reached (see above); the paper's way then decides.
-    const int a = polygon[(j + m - 1) % m], b = polygon[j], c = polygon[(j + 1) % m];
+    const int a = polygon[before(j)], b = polygon[j], c = polygon[after(j)];
     const bool proven = proven_lowest(j);
     assert(!proven || ear_is_delaunay(j));
     if (!proven && !ear_is_delaunay(j)) {
       tried[b] = true;
       continue;
     }
-    add_cell(a, b, c, false);
+    if (!frame_at(a) && !frame_at(c)) {
+      // The ear's closing cross is orient2d's stage A of (c, a, p), which
+      // may decide on which side of the new diagonal p lies (plan_unswap's
+      // walk asks). The edge from a now runs to c: its cross is the reverse
+      // (exactly: both products commute, and rounding is symmetric).
+      const RelativeCross& closing = closing_cross[b];
+      std::int8_t side_of_p = RemovalScratch::kSideUnknown;
+      if (!relative[a].tiny && !relative[c].tiny) {
+        const double bound = detail::error_bounds::kCcwErrBoundA * closing.magnitude;
+        if (closing.value > bound) side_of_p = 1;
+        if (closing.value < -bound) side_of_p = -1;
+      }
+      add_cell(a, b, c, false, side_of_p);
+      edge_cross[a] = {-closing.value, closing.magnitude};
+    } else {
+      add_cell(a, b, c, false);
+    }
     std::copy(polygon.begin() + j + 1, polygon.begin() + m, polygon.begin() + j);
     --m;
     // Only the ears at a and c changed (four finite vertices left take the
     // one test above instead); every other ear is worth a new try.
     tried.fill(false);
     if (m == 4 && finite) continue;
-    const int at_a = (j + m - 1) % m, at_c = j % m;
-    estimate(polygon[(at_a + m - 1) % m], a, c);
-    estimate(a, c, polygon[(at_c + 1) % m]);
+    const int at_c = j == m ? 0 : j, at_a = before(at_c);
+    estimate(polygon[before(at_a)], a, c);
+    estimate(a, c, polygon[after(at_c)]);
   }
   add_cell(polygon[0], polygon[1], polygon[2], true);
   return true;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <random>
 #include <utility>
@@ -14,7 +15,7 @@ namespace tin {
 
 // The largest Gamma whose D_Gamma is found by ears (removal_ears.cpp); a
 // larger one, rare, is left to the paper's scratch triangulation.
-inline constexpr int kMaxEarDegree = 10;
+inline constexpr int kMaxEarDegree = 16;
 
 struct Triangulation::RemovalScratch {
   explicit RemovalScratch(std::uint64_t seed) : star_order(static_cast<std::minstd_rand::result_type>(seed)) {}
@@ -27,19 +28,24 @@ struct Triangulation::RemovalScratch {
   std::vector<TriangleId> fan;
   std::vector<TriangleId> outer;
   std::vector<int> outer_index;
-  struct BackStep {
+  struct StarStep {
     TriangleId triangle;
     VertexId vertex;
     TriangleId outer;
   };
-  std::vector<BackStep> back;  // gather_star's clockwise half, reversed into the above.
+  std::vector<StarStep> ahead, back;  // gather_star's two halves, put into the above.
 
   // D_Gamma, however it was found: triangles of polygon positions (indices
   // into gamma), counter-clockwise, with the triangle across the edge opposite
   // each corner (-1 across an edge of Gamma).
+  static constexpr std::int8_t kSideUnknown = 2;
   struct Cell {
     std::array<int, 3> corner;
     std::array<int, 3> across;
+    // The side of p of the edge opposite each corner, where the ear search
+    // proved it on the way (orient(corner[i + 1], corner[i + 2], p) as a
+    // Sign's value), else kSideUnknown: plan_unswap's walk tests it then.
+    std::array<std::int8_t, 3> side_of_p{kSideUnknown, kSideUnknown, kSideUnknown};
   };
   std::vector<Cell> cells;
 

@@ -48,7 +48,15 @@ void Triangulation::plan_unswap(VertexId p) {
     for (int i = 0; i < 3 && next < 0; ++i) {
       const int u = cells[where].across[i];
       if (u < 0 || u == came_from) continue;
-      const Sign side = predicates.orient(corner(where, i + 1), corner(where, i + 2), point_p);
+      // The ear search may have proved the side, from either cell.
+      std::int8_t known = cells[where].side_of_p[i];
+      if (known == RemovalScratch::kSideUnknown) {
+        known = cells[u].side_of_p[index_across(u, where)];
+        if (known != RemovalScratch::kSideUnknown) known = static_cast<std::int8_t>(-known);
+      }
+      const Sign side = known != RemovalScratch::kSideUnknown
+                            ? static_cast<Sign>(known)
+                            : predicates.orient(corner(where, i + 1), corner(where, i + 2), point_p);
       if (side == Sign::negative) next = u;
       if (side == Sign::zero) edge = i;
     }
@@ -246,14 +254,13 @@ void Triangulation::rewrite_star(VertexId p) {
     assert(!slot.is_none());  // The plan names every cell once: a swap's or the merge's.
     TriangleRecord& record = triangles_[slot.value()];
     const auto& cell = cells[c];
-    for (int i = 0; i < 3; ++i) {
-      const int from = (rotation[c] + i) % 3;
+    for (int i = 0, from = rotation[c]; i < 3; ++i, from = from == 2 ? 0 : from + 1) {
       record.vertices[i] = gamma[cell.corner[from]];
       const int u = cell.across[from];
       if (u >= 0) {
         record.neighbours[i] = slot_of_cell[u];
       } else {
-        const int edge = cell.corner[(from + 1) % 3];  // Gamma's edge from this position to the next.
+        const int edge = cell.corner[from == 2 ? 0 : from + 1];  // Gamma's edge from this position to the next.
         const TriangleId outside = scratch.outer[edge];
         record.neighbours[i] = outside;
         if (!outside.is_none()) triangles_[outside.value()].neighbours[outer_index[edge]] = slot;
