@@ -68,28 +68,35 @@ void Triangulation::plan_unswap(VertexId p) {
   // UnSwap(x, z): the D_Gamma triangle right of x->z is (z, x, y); undo its
   // subtree (edges y->z, then x->y), then swap the edge p-y of the star
   // triangles (p, x, y), (p, y, z) back to x-z. Iterative post-order.
+  // The stack holds each cell at most twice (waiting, then expanded), and
+  // each cell but the root makes at most one swap: both are sized once and
+  // written by index.
   using Task = RemovalScratch::Task;
   auto& tasks = scratch.tasks;
-  tasks.clear();
-  scratch.swaps.clear();
+  tasks.resize(2 * cells.size() + 4);
+  Task* const stack = tasks.data();
+  int top = 0;
+  auto& swaps = scratch.swaps;
+  swaps.resize(cells.size());
+  std::size_t swap_count = 0;
   auto push_subtree = [&](int parent, int i) {
     const int u = cells[parent].across[i];
-    if (u >= 0) tasks.push_back({u, index_across(u, parent), false});
+    if (u >= 0) stack[top++] = {u, index_across(u, parent), false};
   };
   auto run = [&] {
-    while (!tasks.empty()) {
-      Task task = tasks.back();
-      tasks.pop_back();
+    while (top > 0) {
+      Task task = stack[--top];
+      const int next = task.edge == 2 ? 0 : task.edge + 1, after_next = next == 2 ? 0 : next + 1;
       if (!task.expanded) {
         task.expanded = true;
-        tasks.push_back(task);
-        push_subtree(task.cell, (task.edge + 1) % 3);  // Edge x->y (opposite z): second.
-        push_subtree(task.cell, (task.edge + 2) % 3);  // Edge y->z (opposite x): first.
+        stack[top++] = task;
+        push_subtree(task.cell, next);        // Edge x->y (opposite z): second.
+        push_subtree(task.cell, after_next);  // Edge y->z (opposite x): first.
         continue;
       }
       // The cell is (y, z, x) counter-clockwise from the shared edge's far corner.
       const auto& c = cells[task.cell].corner;
-      scratch.swaps.push_back({task.cell, c[(task.edge + 2) % 3], c[task.edge], c[(task.edge + 1) % 3]});
+      swaps[swap_count++] = {task.cell, c[after_next], c[task.edge], c[next]};
     }
   };
 
@@ -126,6 +133,7 @@ void Triangulation::plan_unswap(VertexId p) {
     merge = {true, t, u, cells[t].corner[(i + 1) % 3], cells[t].corner[(i + 2) % 3], cells[t].corner[i],
              cells[u].corner[j]};
   }
+  swaps.resize(swap_count);
 }
 
 void Triangulation::unswap_star(VertexId p) {
@@ -226,7 +234,7 @@ void Triangulation::rewrite_star(VertexId p) {
     const TriangleId merged = take_slot();
     slot_of_cell[merge.cell] = merged;
     rotation[merge.cell] = rotation_of(merge.cell, merge.a);
-    for (int position : {merge.a, merge.b, merge.c}) free_triangles_.push_back(live_fan[position]);
+    free_triangles_.insert(free_triangles_.end(), {live_fan[merge.a], live_fan[merge.b], live_fan[merge.c]});
     journal_->record({Change::Kind::merge_triangle, {p, gamma[merge.a], gamma[merge.b], gamma[merge.c]}});
     for (int position : {merge.a, merge.b, merge.c}) own(position, merged);
     last_triangle_ = merged;
@@ -237,7 +245,8 @@ void Triangulation::rewrite_star(VertexId p) {
     slot_of_cell[merge.other_cell] = lower;
     rotation[merge.cell] = rotation_of(merge.cell, merge.c);
     rotation[merge.other_cell] = rotation_of(merge.other_cell, merge.d);
-    for (int position : {merge.a, merge.d, merge.b, merge.c}) free_triangles_.push_back(live_fan[position]);
+    free_triangles_.insert(free_triangles_.end(),
+                           {live_fan[merge.a], live_fan[merge.d], live_fan[merge.b], live_fan[merge.c]});
     journal_->record({Change::Kind::merge_edge, {p, gamma[merge.a], gamma[merge.b], VertexId::none()}});
     for (int position : {merge.c, merge.a, merge.b}) own(position, upper);
     own(merge.d, lower);
