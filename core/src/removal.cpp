@@ -354,17 +354,23 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   // way moves the triangulation's: a shuffle of every star cost a twentieth
   // of a removal, for an order that the ears never use.
   const bool shuffle_always = options_.locate != LocateMethod::walk;
-  scratch.finite.clear();
-  for (VertexId q : gamma)
-    if (!is_frame(q)) scratch.finite.push_back(q);
-  if (shuffle_always) std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
+  auto gather_finite = [&] {
+    scratch.finite.clear();
+    for (VertexId q : gamma)
+      if (!is_frame(q)) scratch.finite.push_back(q);
+  };
+  std::size_t frames = 0;
+  for (VertexId q : gamma) frames += is_frame(q);
+  if (shuffle_always) {
+    gather_finite();
+    std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);
+  }
 
   // Any exact way to D_Gamma serves: it is unique under the perturbation,
   // and so is UnSwap's order along it, so the swaps, and with them the DAG's
   // new nodes, are the same. Ears need the in-circle test with a frame
   // vertex as the fourth point only against a finite circle (where it is
   // always outside), so at most one frame vertex.
-  const std::size_t frames = gamma.size() - scratch.finite.size();
   const bool by_ears = options_.removal == RemovalMethod::automatic;
   if (by_ears && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();
@@ -372,7 +378,10 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   } else if (by_ears && gamma.size() <= static_cast<std::size_t>(kMaxEarDegree) && frames <= 1 && star_delaunay_by_ears(p)) {
     ++stats_.ear_removals;
   } else {
-    if (!shuffle_always) std::shuffle(scratch.finite.begin(), scratch.finite.end(), scratch.star_order);
+    if (!shuffle_always) {
+      gather_finite();
+      std::shuffle(scratch.finite.begin(), scratch.finite.end(), scratch.star_order);
+    }
     star_delaunay_by_insertion();
   }
   plan_unswap(p);

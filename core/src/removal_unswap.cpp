@@ -258,7 +258,8 @@ void Triangulation::rewrite_star(VertexId p) {
   // Write each cell once, with its neighbours: another cell's slot across a
   // diagonal, the star's outer neighbour across an edge of Gamma, which is
   // pointed back at the cell.
-  for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+  const int cell_total = static_cast<int>(cells.size());
+  for (int c = 0; c < cell_total; ++c) {
     const TriangleId slot = slot_of_cell[c];
     assert(!slot.is_none());  // The plan names every cell once: a swap's or the merge's.
     TriangleRecord& record = triangles_[slot.value()];

@@ -63,7 +63,7 @@ enum class InsertionOrder : std::uint8_t {
 // removed vertex's neighbours. Both give the same triangles and the same swaps
 // (D_Gamma is unique under the perturbation); they differ in cost only.
 enum class RemovalMethod : std::uint8_t {
-  automatic,           // A star of at most 10 vertices (and at most one frame vertex) is triangulated
+  automatic,           // A star of at most 16 vertices (and at most one frame vertex) is triangulated
                        // in place by cutting ears with empty circles, otherwise as star_triangulation;
                        // outside the DAG UnSwap's outcome is then written at once, with it the DAG
                        // follows UnSwap flip by flip, as the paper's way (the same nodes).
