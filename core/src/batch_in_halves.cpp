@@ -30,6 +30,7 @@
 #include <cassert>
 #include <cmath>
 #include <exception>
+#include <latch>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -80,11 +81,20 @@ class BatchInHalves {
   // The marks are a bit per slot and the handles a map: arrays per slot
   // and per vertex of both halves (5 bytes a point) were alive at the
   // merge, the build's peak, for a seam of O(sqrt n) points.
+  // An edge of a kept triangle (`kept`, across from its corner `index`)
+  // whose neighbour is marked, from a to b counter-clockwise in `kept`: all
+  // in the half's own handles.
+  struct WallEdge {
+    TriangleId kept;
+    int index;
+    VertexId a, b;
+  };
   struct Seam {
     std::vector<bool> marked;                  // Per slot of the half: live and not kept.
     std::vector<TriangleId> marked_triangles;  // Those slots.
     std::vector<VertexId> vertices;            // Their finite corners, each once.
     std::unordered_map<std::uint32_t, VertexId> seam_vertex;  // Per one of those: its handle in D(S).
+    std::vector<WallEdge> wall_edges;          // Between the kept triangles and the marked ones.
   };
 
   // Marks the half's triangles that may reach across `line`: a flood from a
@@ -122,9 +132,20 @@ class BatchInHalves {
     }
   }
 
-  // An edge of a kept triangle (`kept`, across from its corner `index`, in
-  // the half's slots) whose neighbour is marked, and the triangle of D(S) on
-  // its other side (`hole`, across from its corner `hole_index`).
+  // The half's wall edges, found on its own thread while its triangles are
+  // still in its own handles.
+  static void find_wall_edges(const Triangulation& half, Seam& seam) {
+    for (TriangleId t : seam.marked_triangles)
+      for (TriangleId k : half.triangles_[t.value()].neighbours) {
+        if (k.is_none() || seam.marked[k.value()]) continue;
+        const int i = half.index_of_neighbour(k, t);
+        const auto& v = half.triangles_[k.value()].vertices;
+        seam.wall_edges.push_back({k, i, v[(i + 1) % 3], v[(i + 2) % 3]});
+      }
+  }
+
+  // A wall edge (its kept triangle in the half's slots) and the triangle of
+  // D(S) on its other side (`hole`, across from its corner `hole_index`).
   struct Wall {
     bool right_half;
     TriangleId kept;
@@ -263,27 +284,75 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
 
   Seam left_seam, right_seam;
   // Each half writes its own inputs' entries, the right half in its own
-  // handles until the merge.
+  // handles until it has marked its seam.
   result.vertex_of_input.resize(n);
   std::vector<DuplicatePoint> right_duplicates;
+  std::vector<TriangleId> right_freed;  // The right half's dead and marked slots, in the whole's handles.
   std::exception_ptr right_failure;
-  {
-    std::jthread worker([&] {
-      try {
-        right.insert_sequence(0, sequence.subspan(left), result.vertex_of_input, right_duplicates, {});
-        mark(right, left_max_x, /*keep_left=*/false, whole.points_[0], right_seam);
-      } catch (...) {
-        right_failure = std::current_exception();
+  auto whole_vertex = [&](VertexId v) {
+    return Triangulation::is_frame(v) || v.is_none() ? v : VertexId(std::uint32_t(left + v.value()));
+  };
+  const auto whole_triangle = [&](TriangleId t) { return TriangleId(std::uint32_t(base + t.value())); };
+  // The right half's records, links, inputs and duplicates in the whole's
+  // handles, on its own thread once it has marked its seam and listed its
+  // walls: O(n) work that would otherwise wait for the merge. Its marked
+  // triangles are freed (the hole replaces them), and the kept ones lose
+  // their links to them.
+  auto right_into_whole_handles = [&] {
+    const std::size_t right_end = right.triangles_.size();
+    for (std::size_t s = 0; s < right_end; ++s) {
+      Triangulation::TriangleRecord& record = right.triangles_[s];
+      if (record.vertices[0].is_none() || right_seam.marked[s]) {
+        record.vertices[0] = VertexId::none();
+        right_freed.push_back(whole_triangle(TriangleId(std::uint32_t(s))));
+      } else {
+        for (VertexId& v : record.vertices) v = whole_vertex(v);
+        for (TriangleId& u : record.neighbours)
+          u = u.is_none() || right_seam.marked[u.value()] ? TriangleId::none() : whole_triangle(u);
       }
-    });
+    }
+    for (std::size_t k = 0; k < right_count; ++k) {
+      TriangleId& t = right.vertex_triangle_[k];
+      if (!t.is_none()) t = whole_triangle(t);
+    }
+    for (std::size_t k = left; k < n; ++k) {
+      VertexId& vertex = result.vertex_of_input[sequence[k]];
+      vertex = whole_vertex(vertex);
+    }
+    for (DuplicatePoint& d : right_duplicates) d.kept = whole_vertex(d.kept);
+  };
+  // The right half's thread says when its seam is ready; D(S) and the walls
+  // are then built on this one while it renames its records.
+  std::latch right_seam_ready(1);
+  std::exception_ptr renaming_failure;
+  std::jthread worker([&] {
+    try {
+      right.insert_sequence(0, sequence.subspan(left), result.vertex_of_input, right_duplicates, {});
+      mark(right, left_max_x, /*keep_left=*/false, whole.points_[0], right_seam);
+      find_wall_edges(right, right_seam);
+    } catch (...) {
+      right_failure = std::current_exception();
+      right_seam_ready.count_down();
+      return;
+    }
+    right_seam_ready.count_down();
+    try {
+      right_into_whole_handles();
+    } catch (...) {
+      renaming_failure = std::current_exception();
+    }
+  });
+  {
     // This thread reports progress for both, the halves being about equal.
     Triangulation::BatchProgress left_progress;
     if (progress)
       left_progress = [&](std::size_t done, std::size_t total) { progress(std::min(n, done * n / total), n); };
     whole.insert_sequence(0, sequence.first(left), result.vertex_of_input, result.duplicates, left_progress);
     mark(whole, right_min_x, /*keep_left=*/true, right.points_[0], left_seam);
+    find_wall_edges(whole, left_seam);
   }
-  if (right_failure) std::rethrow_exception(right_failure);
+  right_seam_ready.wait();
+  if (right_failure) std::rethrow_exception(right_failure);  // The worker has stopped.
 
   // D(S) in a scratch triangulation.
   std::vector<Point2> seam_points;
@@ -315,22 +384,17 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   // behind them.
   std::vector<Wall> walls;
   std::vector<std::uint8_t> wall_edges(seam.triangles_.size(), 0);  // Per D(S) slot: a bit per wall edge.
-  auto find_walls = [&](const Triangulation& half, const Seam& side, bool right_half) {
-    for (TriangleId t : side.marked_triangles)
-      for (TriangleId k : half.triangles_[t.value()].neighbours) {
-        if (k.is_none() || side.marked[k.value()]) continue;
-        const int i = half.index_of_neighbour(k, t);
-        const auto& v = half.triangles_[k.value()].vertices;
-        const VertexId a = seam_handle(side, v[(i + 1) % 3]), b = seam_handle(side, v[(i + 2) % 3]);
-        const auto [hole, j] = seam.triangle_with_edge(b, a);
-        if (hole.is_none())
-          throw std::logic_error("tin: a seam edge of a batch built in halves is missing from D(S)");
-        wall_edges[hole.value()] |= std::uint8_t(1u << j);
-        walls.push_back({right_half, k, i, hole, j});
-      }
+  auto find_walls = [&](const Seam& side, bool right_half) {
+    for (const WallEdge& edge : side.wall_edges) {
+      const VertexId a = seam_handle(side, edge.a), b = seam_handle(side, edge.b);
+      const auto [hole, j] = seam.triangle_with_edge(b, a);
+      if (hole.is_none()) throw std::logic_error("tin: a seam edge of a batch built in halves is missing from D(S)");
+      wall_edges[hole.value()] |= std::uint8_t(1u << j);
+      walls.push_back({right_half, edge.kept, edge.index, hole, j});
+    }
   };
-  find_walls(whole, left_seam, false);
-  find_walls(right, right_seam, true);
+  find_walls(left_seam, false);
+  find_walls(right_seam, true);
 
   // The hole: D(S)'s triangles reached from the walls without crossing one.
   std::vector<std::uint8_t> in_hole(seam.triangles_.size(), 0);
@@ -355,6 +419,8 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     }
   }
   std::sort(hole.begin(), hole.end());  // Slots in a fixed order whatever the flood's.
+  worker.join();
+  if (renaming_failure) std::rethrow_exception(renaming_failure);
 
   // The whole's slots: its own kept ones where they are, the marked ones
   // freed, then those below base that the left half left unused, then the
@@ -366,29 +432,10 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
     whole.free_triangles_.push_back(t);
   }
   for (std::size_t s = slots.size(); s < base; ++s) whole.free_triangles_.push_back(TriangleId(std::uint32_t(s)));
-  const std::size_t right_end = right.triangles_.size();
+  whole.free_triangles_.insert(whole.free_triangles_.end(), right_freed.begin(), right_freed.end());
   slots.take_back(std::move(right.triangles_));
   whole.points_.take_back(std::move(right.points_));
   whole.vertex_triangle_.take_back(std::move(right.vertex_triangle_));
-  auto whole_vertex = [&](VertexId v) {
-    return Triangulation::is_frame(v) || v.is_none() ? v : VertexId(std::uint32_t(left + v.value()));
-  };
-  const auto whole_triangle = [&](TriangleId t) { return TriangleId(std::uint32_t(base + t.value())); };
-  for (std::size_t s = 0; s < right_end; ++s) {
-    Triangulation::TriangleRecord& record = slots[base + s];
-    if (record.vertices[0].is_none() || right_seam.marked[s]) {
-      record.vertices[0] = VertexId::none();
-      whole.free_triangles_.push_back(whole_triangle(TriangleId(std::uint32_t(s))));
-    } else {
-      for (VertexId& v : record.vertices) v = whole_vertex(v);
-      for (TriangleId& u : record.neighbours)
-        u = u.is_none() || right_seam.marked[u.value()] ? TriangleId::none() : whole_triangle(u);
-    }
-  }
-  for (std::size_t k = left; k < n; ++k) {
-    TriangleId& t = whole.vertex_triangle_[k];
-    if (!t.is_none()) t = whole_triangle(t);
-  }
   std::vector<TriangleId> slot_of_hole(seam.triangles_.size(), TriangleId::none());
   // Freed slots from the back of the list: the right half's, then the left's.
   for (TriangleId t : hole) {
@@ -431,17 +478,9 @@ BatchResult BatchInHalves::run(Triangulation& whole, std::span<const Point2> poi
   stats.edge_splits += other.edge_splits;
   stats.seam_points += seam_points.size();
 
-  // The right half's inputs, in the whole's handles.
-  for (std::size_t k = left; k < n; ++k) {
-    VertexId& vertex = result.vertex_of_input[sequence[k]];
-    vertex = whole_vertex(vertex);
-  }
   // Each half's duplicates are sorted by input index already.
   const auto left_duplicates = std::ptrdiff_t(result.duplicates.size());
-  for (DuplicatePoint d : right_duplicates) {
-    d.kept = whole_vertex(d.kept);
-    result.duplicates.push_back(d);
-  }
+  result.duplicates.insert(result.duplicates.end(), right_duplicates.begin(), right_duplicates.end());
   std::inplace_merge(result.duplicates.begin(), result.duplicates.begin() + left_duplicates, result.duplicates.end(),
                      [](const DuplicatePoint& a, const DuplicatePoint& b) { return a.input_index < b.input_index; });
   return result;
