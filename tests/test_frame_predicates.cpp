@@ -179,4 +179,43 @@ TEST(FramePredicates, CocircularFinitePointsAreBrokenByLexicographicRank) {
   EXPECT_EQ(tin::in_circle_perturbed(c, a, b, d), s1);
 }
 
+TEST(FramePredicates, InlineInCircleAgreesWithTheOutOfLineOne) {
+  // in_circle_inline (the insertion's) is in_circle with stage A inline: the
+  // same sign for finite triangles, cocircular lattice points (the ties go
+  // to the perturbation) and triangles with frame vertices alike. Against the
+  // exact oracle too where it is not a tie.
+  auto points = small_grid_points(40, 9);
+  std::mt19937_64 random(10);
+  std::uniform_real_distribution<double> unit(-4.0, 4.0);
+  for (int i = 0; i < 40; ++i) points.push_back({unit(random), unit(random)});
+  const FramePredicates predicates(points);
+  const FrameOracle oracle(points);
+  std::vector<VertexId> vertices{F(0), F(1), F(2)};
+  for (std::uint32_t v = 0; v < points.size(); ++v) vertices.push_back(V(v));
+  int finite_checked = 0, frame_checked = 0, ties = 0;
+  for (int trial = 0; trial < 60000; ++trial) {
+    VertexId a = vertices[random() % vertices.size()], b = vertices[random() % vertices.size()],
+             c = vertices[random() % vertices.size()];
+    if (a == b || b == c || a == c) continue;
+    const Sign turn = oracle.orient(a, b, c);
+    if (turn == Sign::zero) continue;
+    if (turn == Sign::negative) std::swap(b, c);
+    const std::uint32_t d = static_cast<std::uint32_t>(random() % points.size());
+    if (V(d) == a || V(d) == b || V(d) == c) continue;
+    const Sign inline_sign = predicates.in_circle_inline(a, b, c, points[d]);
+    ASSERT_EQ(inline_sign, predicates.in_circle(a, b, c, points[d])) << trial;
+    ASSERT_NE(inline_sign, Sign::zero);
+    const Sign exact = oracle.in_circle(a, b, c, V(d));
+    if (exact != Sign::zero) {
+      ASSERT_EQ(inline_sign, exact) << trial;
+    }
+    ties += exact == Sign::zero;
+    const bool finite = !FramePredicates::is_frame(a) && !FramePredicates::is_frame(b) && !FramePredicates::is_frame(c);
+    (finite ? finite_checked : frame_checked) += 1;
+  }
+  EXPECT_GT(finite_checked, 5000);
+  EXPECT_GT(frame_checked, 500);
+  EXPECT_GT(ties, 20);
+}
+
 }  // namespace

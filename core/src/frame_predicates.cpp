@@ -86,7 +86,10 @@ Sign FramePredicates::in_circle(VertexId a, VertexId b, VertexId c, const Point2
 
 Sign in_circle_perturbed(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   const Sign exact = incircle(a, b, c, d);
-  if (exact != Sign::zero) return exact;
+  return exact != Sign::zero ? exact : in_circle_tie(a, b, c, d);
+}
+
+Sign in_circle_tie(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   // d - inside(a,b,c) after lifting p to |p|^2 + eps^rank(p): the determinant gains
   //   + eps^ra * O(b,c,d) - eps^rb * O(a,c,d) + eps^rc * O(a,b,d) - eps^rd * O(a,b,c).
   // The term of the lowest rank (lexicographically smallest point) dominates.

@@ -41,9 +41,14 @@
 
 #include "tin/ids.hpp"
 #include "tin/point.hpp"
+#include "stage_a.hpp"
 #include "tin/predicates.hpp"
 
 namespace tin {
+
+// The perturbed in-circle sign of four cocircular finite points (a, b, c
+// counter-clockwise): in_circle_perturbed where incircle is zero.
+Sign in_circle_tie(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 
 class FramePredicates {
  public:
@@ -65,6 +70,15 @@ class FramePredicates {
   // Whether the finite point d lies inside the circle of the counter-clockwise
   // triangle (a, b, c), perturbed: never zero unless d is one of a, b, c.
   Sign in_circle(VertexId a, VertexId b, VertexId c, const Point2& d) const;
+  // The same, its finite case inline with the in-circle's stage A
+  // (stage_a.hpp), for the insertion's loop. Elsewhere the call costs less
+  // than the code it would add to the caller (measured on the removal).
+  Sign in_circle_inline(VertexId a, VertexId b, VertexId c, const Point2& d) const {
+    if (is_frame(a) || is_frame(b) || is_frame(c)) return in_circle(a, b, c, d);
+    const Point2 &pa = points_[a.value()], &pb = points_[b.value()], &pc = points_[c.value()];
+    const Sign exact = detail::incircle_filtered(pa, pb, pc, d);
+    return exact != Sign::zero ? exact : in_circle_tie(pa, pb, pc, d);
+  }
 
   // Closed containment of a finite point in the counter-clockwise triangle.
   bool contains(VertexId a, VertexId b, VertexId c, const Point2& p) const {

@@ -253,7 +253,7 @@ void Triangulation::swap_test(VertexId p) {
     // the in-circle test waits for u's far vertex.
     for (const TriangleId outer : triangles_[u.value()].neighbours)
       if (outer != t && !outer.is_none()) detail::prefetch(&triangles_[outer.value()]);
-    if (predicates.in_circle(w[0], w[1], w[2], point_p) == Sign::positive) {
+    if (predicates.in_circle_inline(w[0], w[1], w[2], point_p) == Sign::positive) {
       const auto [first, second] = flip_edge(t, 0);
       ++stats_.edge_swaps;
       // SwapTest(xy) then SwapTest(yz): the new edges opposite p.

@@ -37,6 +37,7 @@
 
 #include "expansion.hpp"
 #include "error_bounds.hpp"
+#include "stage_a.hpp"
 
 namespace tin {
 namespace {
@@ -456,6 +457,11 @@ Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const 
 
 }  // namespace
 
+Sign detail::incircle_beyond_stage_a(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                                     double permanent) {
+  return incircle_adaptive(a, b, c, d, permanent);
+}
+
 // ---------------------------------------------------------------------------
 // Stage A. The comparison is strict, so a zero bound (every product zero)
 // claims nothing and a zero determinant is never claimed here: zeros are
@@ -478,38 +484,9 @@ Sign orient2d(const Point2& a, const Point2& b, const Point2& c) {
   return orient2d_adaptive(a, b, c, detsum);
 }
 
+// Stage A is inline (stage_a.hpp), for the insertion's loop.
 Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  const double adx = a.x - d.x;
-  const double bdx = b.x - d.x;
-  const double cdx = c.x - d.x;
-  const double ady = a.y - d.y;
-  const double bdy = b.y - d.y;
-  const double cdy = c.y - d.y;
-
-  const double bdxcdy = bdx * cdy;
-  const double cdxbdy = cdx * bdy;
-  const double alift = adx * adx + ady * ady;
-
-  const double cdxady = cdx * ady;
-  const double adxcdy = adx * cdy;
-  const double blift = bdx * bdx + bdy * bdy;
-
-  const double adxbdy = adx * bdy;
-  const double bdxady = bdx * ady;
-  const double clift = cdx * cdx + cdy * cdy;
-
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) +
-                     clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double errbound = kIccErrBoundA * permanent;
-  const bool underflow_possible =
-      tiny(adx, kIncircleTinyDifference) || tiny(bdx, kIncircleTinyDifference) ||
-      tiny(cdx, kIncircleTinyDifference) || tiny(ady, kIncircleTinyDifference) ||
-      tiny(bdy, kIncircleTinyDifference) || tiny(cdy, kIncircleTinyDifference);
-  if (std::fabs(det) > errbound && !underflow_possible) return sign_of(det);
-  return incircle_adaptive(a, b, c, d, permanent);
+  return detail::incircle_filtered(a, b, c, d);
 }
 
 }  // namespace tin
