@@ -1,5 +1,9 @@
 # The core: the symbolic frame rules, and the triangulation against CGAL.
 tin_add_test(test_frame_predicates SOURCES test_frame_predicates.cpp LIBS tin_core CGAL)
+# It calls FramePredicates::in_circle_inline, whose stage A (core/src/stage_a.hpp)
+# is then compiled here: uncontracted, as the core is.
+set_source_files_properties(test_frame_predicates.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-fast-math")
 tin_add_test(test_triangulation SOURCES test_triangulation.cpp LIBS tin_core CGAL)
 tin_add_test(test_triangulation_cgal SOURCES test_triangulation_cgal.cpp LIBS tin_core CGAL)
 tin_add_test(test_removal SOURCES test_removal.cpp LIBS tin_core CGAL)

@@ -76,11 +76,6 @@ bool circle_clear_of_line(const Point2& a, const Point2& b, const Point2& c, dou
 // The merge's steps, with access to the triangulations' slots.
 class BatchInHalves {
  public:
-  // One half after its build: which of its slots are marked, and its seam
-  // vertices (finite corners of marked triangles) in its own handles.
-  // The marks are a bit per slot and the handles a map: arrays per slot
-  // and per vertex of both halves (5 bytes a point) were alive at the
-  // merge, the build's peak, for a seam of O(sqrt n) points.
   // An edge of a kept triangle (`kept`, across from its corner `index`)
   // whose neighbour is marked, from a to b counter-clockwise in `kept`: all
   // in the half's own handles.
@@ -89,6 +84,11 @@ class BatchInHalves {
     int index;
     VertexId a, b;
   };
+  // One half after its build: which of its slots are marked, and its seam
+  // vertices (finite corners of marked triangles) in its own handles.
+  // The marks are a bit per slot and the handles a map: arrays per slot
+  // and per vertex of both halves (5 bytes a point) were alive at the
+  // merge, the build's peak, for a seam of O(sqrt n) points.
   struct Seam {
     std::vector<bool> marked;                  // Per slot of the half: live and not kept.
     std::vector<TriangleId> marked_triangles;  // Those slots.
