@@ -97,14 +97,21 @@ std::vector<std::uint32_t> brio_of(std::size_t count, PointOf point_of, std::mt1
   const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0.0;
   auto cell = [&](double v, double lo) { return static_cast<std::uint32_t>(std::clamp((v - lo) * scale, 0.0, cells)); };
 
-  // Rounds 0..last; the first holds about 128 points or fewer.
+  // Rounds 0..last, each eight times the one before (the last holds 7/8 of
+  // the points); the first holds fewer than 256 points. Eight rather
+  // than the paper's two (CGAL's spatial sort takes four): the triangles of
+  // earlier rounds, which a round's walk and swaps visit, then lie in fewer
+  // and longer runs of memory. At 10^6 uniform points the simulated
+  // last-level read misses of a bulk build fell by 17%, its instructions
+  // changed by 0.2% (bench/README.md, session 21).
   int last = 0;
-  while ((n >> (last + 7)) > 1) ++last;
+  while ((n >> (3 * last + 7)) > 1) ++last;
   // Sort key: round (5 bits) then curve index (28 bits), above the 31-bit point index.
   std::vector<std::uint64_t> items(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& p = point_of(i);
-    const int level = std::min(last, std::countr_zero(random() | (std::uint64_t(1) << 62)));
+    // P(level >= k) = 8^-k: three trailing zero bits a level.
+    const int level = std::min(last, std::countr_zero(random() | (std::uint64_t(1) << 62)) / 3);
     const std::uint64_t round = static_cast<std::uint64_t>(last - level);
     const std::uint64_t curve = hilbert_index(cell(p.x, min_x), cell(p.y, min_y));
     items[i] = (round << 59) | (curve << 31) | i;

@@ -1,9 +1,11 @@
 // Insertion orders for batches: uniformly random, and the biased randomized
 // insertion order (BRIO) of Amenta, Choi, Rote, "Incremental constructions con
-// BRIO" (2003): each point joins round r with probability 2^-(R-r+1) (half of
-// them the last round, a quarter the one before, ...), and each round is
-// sorted along a Hilbert curve, so that consecutive points are close (short
-// walks, warm caches) while the rounds keep the randomized guarantees.
+// BRIO" (2003), with samples of one eighth instead of the paper's half: each
+// point joins round r with probability 7/8 * 8^-(R-r) (7/8 of them the last
+// round, 7/64 the one before, ...; round 0 takes what is left), and each
+// round is sorted along a Hilbert curve, so that consecutive points are close
+// (short walks, warm caches) while the rounds (the points up to each one a
+// random sample of those up to the next) keep the randomized guarantees.
 #pragma once
 
 #include <cstdint>
