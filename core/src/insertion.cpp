@@ -61,21 +61,6 @@ inline void Triangulation::remake_triangle(TriangleId t, VertexId a, VertexId b,
   last_triangle_ = t;
 }
 
-// Points the neighbour `outer` (if any) that faced `old` at `replacement`.
-void Triangulation::relink(TriangleId outer, TriangleId old, TriangleId replacement) {
-  if (outer.is_none()) return;
-  if (watch_slots_) written_slots_.push_back(outer);
-  for (auto& slot : triangles_[outer.value()].neighbours)
-    if (slot == old) {
-      slot = replacement;
-      return;
-    }
-}
-
-int Triangulation::index_of_neighbour(TriangleId t, TriangleId u) const {
-  const auto& n = triangles_[t.value()].neighbours;
-  return n[0] == u ? 0 : (n[1] == u ? 1 : 2);
-}
 
 
 /*            c                        c
