@@ -61,8 +61,6 @@ inline void Triangulation::remake_triangle(TriangleId t, VertexId a, VertexId b,
   last_triangle_ = t;
 }
 
-
-
 /*            c                        c
              / \                      /|\
             /   \                    / | \

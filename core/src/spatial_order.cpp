@@ -98,12 +98,12 @@ std::vector<std::uint32_t> brio_of(std::size_t count, PointOf point_of, std::mt1
   auto cell = [&](double v, double lo) { return static_cast<std::uint32_t>(std::clamp((v - lo) * scale, 0.0, cells)); };
 
   // Rounds 0..last, each eight times the one before (the last holds 7/8 of
-  // the points); the first holds fewer than 256 points. Eight rather
-  // than the paper's two (CGAL's spatial sort takes four): the triangles of
-  // earlier rounds, which a round's walk and swaps visit, then lie in fewer
-  // and longer runs of memory. At 10^6 uniform points the simulated
-  // last-level read misses of a bulk build fell by 17%, its instructions
-  // changed by 0.2% (bench/README.md, session 21).
+  // the points); the first holds fewer than 256 points. Eight rather than
+  // the paper's two (CGAL's spatial sort takes four): at 10^6 uniform points
+  // the simulated last-level read misses of a bulk build fell by 17% and its
+  // instructions changed by 0.2% (bench/README.md, session 21), likely
+  // because the triangles of earlier rounds, which a round's walk and swaps
+  // visit, then lie in fewer and longer runs of memory.
   int last = 0;
   while ((n >> (3 * last + 7)) > 1) ++last;
   // Sort key: round (5 bits) then curve index (28 bits), above the 31-bit point index.
