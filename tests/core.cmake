@@ -18,6 +18,7 @@ tin_add_test(test_slot_events SOURCES test_slot_events.cpp LIBS tin_core)
 tin_add_test(test_slot_array SOURCES test_slot_array.cpp LIBS tin_core)
 tin_add_test(test_stored_slots SOURCES test_stored_slots.cpp LIBS tin_core)
 tin_add_test(test_batch_taken_over SOURCES test_batch_taken_over.cpp LIBS tin_core)
+tin_add_test(test_spatial_order SOURCES test_spatial_order.cpp LIBS tin_core)
 # The batch built as two halves on two threads, and the canonical order the
 # mesh writers put triangles in (cli/canonical_triangles.hpp, also on two
 # threads, with cli/mesh_export.hpp and cli/chunks_in_order.hpp):

@@ -27,4 +27,10 @@ std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::mt199
 std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::vector<std::uint32_t> subset,
                                       std::mt19937_64& random);
 
+// The curve the rounds are sorted along: 2^kHilbertOrder cells a side.
+inline constexpr int kHilbertOrder = 14;
+// The distance of cell (x, y), each below 2^kHilbertOrder, along that
+// Hilbert curve, as brio_order computes it (which inlines its own copy).
+std::uint32_t hilbert_distance(std::uint32_t x, std::uint32_t y);
+
 }  // namespace tin
