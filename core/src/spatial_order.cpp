@@ -68,8 +68,8 @@ constexpr std::uint32_t spread_bits(std::uint32_t v) {
 // bits of x and y interleaved once (x's above y's at each level) give each
 // pair of levels' table index as four consecutive bits, instead of eight
 // shifts and masks a pair: the same index on all 2^28 cells (checked
-// against the loop that picked the bits one by one), 1.4% of a bulk build's
-// instructions fewer.
+// against the loop that picked the bits one by one), and 1.4% fewer
+// instructions in a bulk build.
 std::uint32_t hilbert_index(std::uint32_t x, std::uint32_t y) {
   static_assert(kCurveOrder % 2 == 0);
   const std::uint32_t interleaved = spread_bits(x) << 1 | spread_bits(y);

@@ -30,7 +30,7 @@ std::vector<std::uint32_t> brio_order(std::span<const Point2> points, std::vecto
 // The curve the rounds are sorted along: 2^kHilbertOrder cells a side.
 inline constexpr int kHilbertOrder = 14;
 // The distance of cell (x, y), each below 2^kHilbertOrder, along that
-// Hilbert curve, as brio_order computes it (which inlines its own copy).
+// Hilbert curve, as brio_order computes it.
 std::uint32_t hilbert_distance(std::uint32_t x, std::uint32_t y);
 
 }  // namespace tin
