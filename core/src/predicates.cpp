@@ -75,9 +75,7 @@ bool coordinates_in_range(const Point2* const* points, int count, double lo, dou
   return true;
 }
 
-constexpr Sign sign_of(double v) {
-  return v > 0.0 ? Sign::positive : (v < 0.0 ? Sign::negative : Sign::zero);
-}
+using detail::sign_of;  // Of a double (stage_a.hpp).
 
 constexpr Sign sign_of(int v) { return static_cast<Sign>(v); }
 

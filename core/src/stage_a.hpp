@@ -22,7 +22,8 @@ namespace tin::detail {
 // Stages B onwards (predicates.cpp), given stage A's permanent.
 Sign incircle_beyond_stage_a(const Point2& a, const Point2& b, const Point2& c, const Point2& d, double permanent);
 
-inline Sign sign_of_value(double v) { return v > 0.0 ? Sign::positive : (v < 0.0 ? Sign::negative : Sign::zero); }
+// The sign of a value; every stage's last word (predicates.cpp too).
+constexpr Sign sign_of(double v) { return v > 0.0 ? Sign::positive : (v < 0.0 ? Sign::negative : Sign::zero); }
 
 // incircle(a, b, c, d), exactly.
 inline Sign incircle_filtered(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
@@ -54,7 +55,7 @@ inline Sign incircle_filtered(const Point2& a, const Point2& b, const Point2& c,
   const bool underflow_possible = tiny(adx, kIncircleTinyDifference) || tiny(bdx, kIncircleTinyDifference) ||
                                   tiny(cdx, kIncircleTinyDifference) || tiny(ady, kIncircleTinyDifference) ||
                                   tiny(bdy, kIncircleTinyDifference) || tiny(cdy, kIncircleTinyDifference);
-  if (std::fabs(det) > errbound && !underflow_possible) return sign_of_value(det);
+  if (std::fabs(det) > errbound && !underflow_possible) return sign_of(det);
   return incircle_beyond_stage_a(a, b, c, d, permanent);
 }
 
