@@ -8,6 +8,7 @@ add_library(tin_core
   src/insertion.cpp
   src/removal.cpp
   src/removal_ears.cpp
+  src/removal_trees.cpp
   src/removal_unswap.cpp
   src/journal.cpp
   src/history.cpp

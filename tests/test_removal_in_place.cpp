@@ -257,6 +257,42 @@ TEST(RemovalInPlace, SameTrianglesAndChangesAsThePapersWay) {
   }
 }
 
+TEST(RemovalInPlace, DecisionTreesGiveThePapersStars) {
+  // Nearly every vertex of these sets has 5 to 8 finite neighbours, whose
+  // D_Gamma a decision tree finds (removal_trees.cpp): random points, where
+  // the filter decides, and lattices and rings, where most tests are exact
+  // ties that the perturbation breaks. Every vertex is removed in a random
+  // order, and each removal compared with the paper's scratch triangulation.
+  std::vector<Point2> rings;
+  for (int r = 1; r <= 6; ++r)
+    for (const Point2& p : testing::points_on_circle(8 * r)) rings.push_back({p.x * r, p.y * r});
+  const std::vector<std::vector<Point2>> sets = {testing::uniform_points(1500, 41), testing::gaussian_points(1500, 42),
+                                                 testing::integer_grid(30, 30), testing::ulp_perturbed_grid(25, 43),
+                                                 rings};
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    SCOPED_TRACE("set " + std::to_string(k));
+    Triangulation trees(options_for(LocateMethod::walk, RemovalMethod::automatic));
+    Triangulation paper(options_for(LocateMethod::walk, RemovalMethod::star_triangulation));
+    const BatchResult a = trees.insert_batch(sets[k]), b = paper.insert_batch(sets[k]);
+    ASSERT_EQ(a.vertex_of_input, b.vertex_of_input);
+    std::vector<VertexId> victims = live_vertices(trees);
+    std::shuffle(victims.begin(), victims.end(), std::mt19937_64(200 + k));
+    for (std::size_t i = 0; i < victims.size(); ++i) {
+      ASSERT_TRUE(trees.remove(victims[i]));
+      ASSERT_TRUE(paper.remove(victims[i]));
+      ASSERT_EQ(trees.changes_of_version(trees.version()), paper.changes_of_version(paper.version())) << i;
+      if (i % 64 == 0) {
+        ASSERT_EQ(trees.finite_triangles(), paper.finite_triangles()) << i;
+      }
+    }
+    EXPECT_EQ(trees.vertex_count(), 0u);
+    // Most removals were the trees' (58-82% here; the rest: hull vertices, a star of
+    // three or four, or more than eight, and the last few vertices).
+    EXPECT_GT(trees.statistics().tree_removals, victims.size() / 2);
+    EXPECT_EQ(trees.statistics().deletion_swaps, paper.statistics().deletion_swaps);
+  }
+}
+
 TEST(RemovalInPlace, HullVerticesOneByOneDownToEmpty) {
   // Every removal of a convex position set (a ring) is of a hull vertex. A
   // star with two or three frame vertices goes the paper's way; the others by ears.

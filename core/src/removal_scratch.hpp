@@ -16,6 +16,10 @@ namespace tin {
 // The largest Gamma whose D_Gamma is found by ears (removal_ears.cpp); a
 // larger one, rare, is left to the paper's scratch triangulation.
 inline constexpr int kMaxEarDegree = 16;
+// The largest finite Gamma whose D_Gamma is found by a decision tree
+// (removal_trees.cpp): its 132 triangulations, of 56 triangles, fit the
+// trees' tables.
+inline constexpr int kMaxTreeDegree = 8;
 
 struct Triangulation::RemovalScratch {
   explicit RemovalScratch(std::uint64_t seed) : star_order(static_cast<std::minstd_rand::result_type>(seed)) {}

@@ -18,8 +18,10 @@ struct Statistics {
   std::uint64_t dag_depth = 0;          // Longest root-to-leaf path seen by a location.
   std::uint64_t deletions = 0;          // Vertices removed.
   std::uint64_t deletion_swaps = 0;     // Flips performed by UnSwap.
-  std::uint64_t ear_removals = 0;       // Deletions whose D_Gamma was found in place by ears
-                                        // (RemovalMethod::automatic); the others used a scratch triangulation.
+  std::uint64_t ear_removals = 0;       // Deletions whose D_Gamma was found in place: by ears, one
+                                        // in-circle test or a decision tree (RemovalMethod::automatic);
+                                        // the others used a scratch triangulation.
+  std::uint64_t tree_removals = 0;      // Of those, the ones a decision tree decided (5 to 8 finite neighbours).
   std::uint64_t reorganizations = 0;    // Rebuilds of the history DAG (Section 4).
   std::uint64_t dag_reverts = 0;        // Removals that put the DAG back (Options::revert_dag_on_removal).
   std::uint64_t replayed_changes = 0;   // Journal entries replayed by restore().

@@ -428,6 +428,7 @@ class Triangulation {
   void gather_star(VertexId p);           // Gamma, the star triangles and their outer neighbours.
   bool star_delaunay_by_ears(VertexId p); // D_Gamma of removal_scratch_->gamma, in place; false: not found.
   void star_delaunay_of_quad();           // D_Gamma of a star of four finite vertices: one in-circle test.
+  bool star_delaunay_by_tree();           // D_Gamma of 5 to 8 finite vertices by a decision tree; false: undecided.
   void star_delaunay_by_insertion();      // D_Gamma by the paper's scratch triangulation.
   void plan_unswap(VertexId p);           // UnSwap's order of swaps along D_Gamma, and the final merge.
   void unswap_star(VertexId p);           // The plan by flips and a merge (the DAG sees each step).

@@ -1,0 +1,248 @@
+// D_Gamma of a small star by a decision tree, for Triangulation::remove()
+// outside the history DAG: the Delaunay triangulation of the star polygon of
+// a removed vertex with 5 to kMaxTreeDegree finite vertices, decided among
+// all the triangulations of a k-gon by a few exact in-circle tests, as
+// Devillers' low-degree removal decides it. The trees are not his: they are
+// built here, once, from the rule below, for any k up to kMaxTreeDegree.
+//
+// Why a tree leaf is D_Gamma. D_Gamma is one of the polygon's triangulations
+// (Catalan(k - 2) of them, as combinations of positions), and every one of
+// its triangles (a, b, c), counter-clockwise, has every other vertex d of
+// Gamma strictly outside its circle: in_circle(a, b, c, d) < 0 (strict under
+// the perturbation, which lifts every point by eps^rank, so the sign is that
+// of a determinant of lifted points: it changes with every transposition of
+// two of its four arguments). One test on four positions w < x < y < z, with
+// D = in_circle(w, x, y, z), gives the sign for all four triangles of them:
+//   in_circle(w, x, y; z) = D,   in_circle(w, y, z; x) = D  (a 3-cycle),
+//   in_circle(w, x, z; y) = -D,  in_circle(x, y, z; w) = -D (a transposition,
+//                                                             a 4-cycle).
+// So D > 0 rules out every triangulation with (w, x, y) or (w, y, z), D < 0
+// every one with (w, x, z) or (x, y, z). D_Gamma is never ruled out, whether
+// the polygon is convex or not (a triangulation that is not a geometric one
+// of the polygon, with a clockwise triangle, is never D_Gamma and may be
+// ruled out or not), so a leaf left with one triangulation has D_Gamma. A
+// leaf left with none is a sign pattern no point set gives; it is kept as a
+// leaf that sends the removal to the ears, as is a set no test splits.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <bitset>
+#include <cassert>
+#include <cstdint>
+#include <vector>
+
+#include "frame_predicates.hpp"
+#include "removal_scratch.hpp"
+#include "stage_a.hpp"
+#include "tin/triangulation.hpp"
+
+namespace tin {
+namespace {
+
+struct TreeNode {
+  std::array<std::int8_t, 4> quad;  // Positions w < x < y < z: the test in_circle(w, x, y, z).
+  std::int16_t positive, negative;  // The next node (>= 0) or a leaf: ~(triangulation index).
+};
+
+// A leaf with no triangulation, or more than one that no test tells apart.
+constexpr std::int16_t kUndecided = ~std::int16_t{0x3fff};
+
+// A triangle of a leaf: its corners, counter-clockwise (increasing positions
+// of a counter-clockwise polygon), and the triangle across the edge opposite
+// each corner, or -1 on an edge of Gamma (RemovalScratch::Cell's meaning).
+struct LeafCell {
+  std::array<std::int8_t, 3> corner, across;
+};
+using Leaf = std::array<LeafCell, kMaxTreeDegree - 2>;  // k - 2 of them used.
+
+struct StarTree {
+  std::vector<TreeNode> nodes;  // The root first.
+  std::vector<Leaf> leaves;     // By triangulation index.
+};
+
+// Every triangle of positions i < j < l of a k-gon (k <= 8), as a bit:
+// C(8, 3) = 56 of them.
+std::uint64_t triangle_bit(int i, int j, int l) {
+  static const std::array<std::array<std::array<std::int8_t, kMaxTreeDegree>, kMaxTreeDegree>, kMaxTreeDegree>
+      index = [] {
+        std::array<std::array<std::array<std::int8_t, kMaxTreeDegree>, kMaxTreeDegree>, kMaxTreeDegree> numbered{};
+        std::int8_t next = 0;
+        for (int a = 0; a < kMaxTreeDegree; ++a)
+          for (int b = a + 1; b < kMaxTreeDegree; ++b)
+            for (int c = b + 1; c < kMaxTreeDegree; ++c) numbered[a][b][c] = next++;
+        return numbered;
+      }();
+  return std::uint64_t{1} << index[i][j][l];
+}
+
+// The triangulations of the polygon from position `first` to `last` (the
+// edge first-last closing it), as lists of triangles (i, j, l), i < j < l.
+void triangulations_between(int first, int last, std::vector<std::vector<std::array<int, 3>>>& out) {
+  out.clear();
+  if (last - first < 2) {
+    out.push_back({});
+    return;
+  }
+  std::vector<std::vector<std::array<int, 3>>> left, right;
+  for (int apex = first + 1; apex < last; ++apex) {
+    triangulations_between(first, apex, left);
+    triangulations_between(apex, last, right);
+    for (const auto& l : left)
+      for (const auto& r : right) {
+        std::vector<std::array<int, 3>> t = l;
+        t.insert(t.end(), r.begin(), r.end());
+        t.push_back({first, apex, last});
+        out.push_back(std::move(t));
+      }
+  }
+}
+
+// Catalan(6): the triangulations of an octagon.
+constexpr std::size_t kMaxTriangulations = 132;
+using Candidates = std::bitset<kMaxTriangulations>;
+
+class TreeBuilder {
+ public:
+  explicit TreeBuilder(int k) {
+    triangulations_between(0, k - 1, triangulations_);
+    assert(triangulations_.size() <= kMaxTriangulations);
+    std::vector<std::uint64_t> triangles;  // Each triangulation's, as bits.
+    for (const auto& t : triangulations_) {
+      std::uint64_t bits = 0;
+      for (const auto& [i, j, l] : t) bits |= triangle_bit(i, j, l);
+      triangles.push_back(bits);
+    }
+    // Each test with the triangulations that either sign leaves.
+    for (int w = 0; w < k; ++w)
+      for (int x = w + 1; x < k; ++x)
+        for (int y = x + 1; y < k; ++y)
+          for (int z = y + 1; z < k; ++z) {
+            const std::uint64_t out_if_positive = triangle_bit(w, x, y) | triangle_bit(w, y, z);
+            const std::uint64_t out_if_negative = triangle_bit(w, x, z) | triangle_bit(x, y, z);
+            Test test{{w, x, y, z}, {}, {}};
+            for (std::size_t t = 0; t < triangles.size(); ++t) {
+              test.if_positive[t] = !(triangles[t] & out_if_positive);
+              test.if_negative[t] = !(triangles[t] & out_if_negative);
+            }
+            tests_.push_back(test);
+          }
+  }
+
+  StarTree build() {
+    StarTree tree;
+    for (const auto& t : triangulations_) tree.leaves.push_back(cells_of(t));
+    Candidates all;
+    for (std::size_t t = 0; t < triangulations_.size(); ++t) all[t] = true;
+    const std::int16_t root = grow(all, tree);
+    assert(root == 0);
+    (void)root;
+    return tree;
+  }
+
+ private:
+  struct Test {
+    std::array<int, 4> quad;
+    Candidates if_positive, if_negative;
+  };
+
+  // The node (or leaf) that decides among `candidates`, D_Gamma among them.
+  std::int16_t grow(const Candidates& candidates, StarTree& tree) {
+    const std::size_t n = candidates.count();
+    if (n == 0) return kUndecided;
+    if (n == 1) {
+      std::size_t t = 0;
+      while (!candidates[t]) ++t;
+      return static_cast<std::int16_t>(~static_cast<int>(t));
+    }
+    // The test whose larger side is smallest, then whose sides add up to
+    // least (a triangulation with none of the test's triangles stays on
+    // both). Both sides must shrink, or the test tells that side nothing.
+    // Its worst case is the fewest possible at k = 5 and 7 (3 and 7 tests)
+    // and one more at k = 6 (6 against 5), by an exhaustive search.
+    std::size_t best = tests_.size(), best_larger = 0, best_sum = 0;
+    for (std::size_t q = 0; q < tests_.size(); ++q) {
+      const std::size_t positive = (candidates & tests_[q].if_positive).count();
+      const std::size_t negative = (candidates & tests_[q].if_negative).count();
+      const std::size_t larger = std::max(positive, negative), sum = positive + negative;
+      if (larger == n) continue;
+      if (best == tests_.size() || larger < best_larger || (larger == best_larger && sum < best_sum))
+        best = q, best_larger = larger, best_sum = sum;
+    }
+    if (best == tests_.size()) return kUndecided;
+    const Test& test = tests_[best];
+    const auto at = static_cast<std::int16_t>(tree.nodes.size());
+    tree.nodes.push_back({{static_cast<std::int8_t>(test.quad[0]), static_cast<std::int8_t>(test.quad[1]),
+                           static_cast<std::int8_t>(test.quad[2]), static_cast<std::int8_t>(test.quad[3])},
+                          0, 0});
+    const std::int16_t on_positive = grow(candidates & test.if_positive, tree);
+    const std::int16_t on_negative = grow(candidates & test.if_negative, tree);
+    tree.nodes[at].positive = on_positive;
+    tree.nodes[at].negative = on_negative;
+    return at;
+  }
+
+  static Leaf cells_of(const std::vector<std::array<int, 3>>& t) {
+    Leaf cells{};
+    const int n = static_cast<int>(t.size());
+    for (int c = 0; c < n; ++c)
+      for (int i = 0; i < 3; ++i) {
+        cells[c].corner[i] = static_cast<std::int8_t>(t[c][i]);
+        const int a = t[c][(i + 1) % 3], b = t[c][(i + 2) % 3];
+        cells[c].across[i] = -1;
+        for (int d = 0; d < n; ++d) {
+          const auto& o = t[d];
+          if (d != c && std::count(o.begin(), o.end(), a) && std::count(o.begin(), o.end(), b))
+            cells[c].across[i] = static_cast<std::int8_t>(d);
+        }
+      }
+    return cells;
+  }
+
+  std::vector<std::vector<std::array<int, 3>>> triangulations_;
+  std::vector<Test> tests_;
+};
+
+// The trees for k = 5 .. kMaxTreeDegree, built on first use (under the
+// guard of a static's initialization, so by one thread).
+const StarTree& star_tree(int k) {
+  static const std::array<StarTree, kMaxTreeDegree - 4> trees = [] {
+    std::array<StarTree, kMaxTreeDegree - 4> built;
+    for (int degree = 5; degree <= kMaxTreeDegree; ++degree) built[degree - 5] = TreeBuilder(degree).build();
+    return built;
+  }();
+  return trees[k - 5];
+}
+
+}  // namespace
+
+bool Triangulation::star_delaunay_by_tree() {
+  RemovalScratch& scratch = *removal_scratch_;
+  const std::vector<VertexId>& gamma = scratch.gamma;
+  const int k = static_cast<int>(gamma.size());
+  assert(k >= 5 && k <= kMaxTreeDegree);
+  std::array<Point2, kMaxTreeDegree> at;
+  for (int i = 0; i < k; ++i) {
+    assert(!is_frame(gamma[i]));
+    at[i] = points_[gamma[i].value()];
+  }
+  const StarTree& tree = star_tree(k);
+  std::int16_t next = 0;
+  do {
+    const TreeNode& node = tree.nodes[next];
+    const Point2 &w = at[node.quad[0]], &x = at[node.quad[1]], &y = at[node.quad[2]], &z = at[node.quad[3]];
+    Sign sign = detail::incircle_filtered(w, x, y, z);
+    if (sign == Sign::zero) sign = in_circle_tie(w, x, y, z);
+    next = sign == Sign::positive ? node.positive : node.negative;
+  } while (next >= 0);
+  if (next == kUndecided) return false;
+  const Leaf& leaf = tree.leaves[~next];
+  scratch.cells.resize(k - 2);
+  for (int c = 0; c < k - 2; ++c) {
+    RemovalScratch::Cell& cell = scratch.cells[c];
+    for (int i = 0; i < 3; ++i) cell.corner[i] = leaf[c].corner[i], cell.across[i] = leaf[c].across[i];
+    cell.side_of_p.fill(RemovalScratch::kSideUnknown);
+  }
+  return true;
+}
+
+}  // namespace tin
