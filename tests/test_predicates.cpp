@@ -700,6 +700,58 @@ TEST(Incircle, RectanglesAcrossMagnitudes) {
   EXPECT_GT(near_ties.nonzeros(), 1000);
 }
 
+// The near-ties of a lattice with rounded coordinates (i / 316: every
+// coordinate has 53 significant bits, the differences of nearby points are
+// exact and span about 55): the corners of unit cells, cocircular before
+// rounding, and cells with a corner moved by an ulp. The exact stages
+// decide them with 256-bit integers.
+TEST(Incircle, NearTiesOfARoundedLattice) {
+  std::mt19937_64 rng(28);
+  std::uniform_int_distribution<int> cell(0, 315), nudge(-1, 1), size(1, 3);
+  Checker check;
+  for (int i = 0; i < 20000; ++i) {
+    const int x = cell(rng), y = cell(rng), w = size(rng), h = size(rng);
+    auto at = [](int u, int v) { return Point2{u / 316.0, v / 316.0}; };
+    std::array<Point2, 4> p = {at(x, y), at(x + w, y), at(x + w, y + h), at(x, y + h)};
+    if (i % 2) p[i % 4] = {ulps(p[i % 4].x, nudge(rng)), ulps(p[i % 4].y, nudge(rng))};
+    std::shuffle(p.begin(), p.end(), rng);
+    check.incircle(p[0], p[1], p[2], p[3]);
+  }
+  EXPECT_EQ(check.mismatches(), 0);
+  EXPECT_GT(check.zeros(), 0);
+  EXPECT_GT(check.nonzeros(), 5000);
+}
+
+// Rectangles 2^e by a few units (e from 28 to 64), whose exact differences
+// span e bits: both integer cases of stage L (below 2^30 and 2^62 units)
+// and past them, with the magnitudes at the top of each. The corners are
+// cocircular; one moved by a unit, or by 2^(e - 52) along the long side
+// where a unit cannot be represented there, is not.
+TEST(Incircle, LatticeRectanglesAcrossTheIntegerStages) {
+  std::mt19937_64 rng(29);
+  Checker check;
+  for (int e = 28; e <= 64; ++e) {
+    const double width = std::ldexp(1.0, e) - std::ldexp(1.0, std::max(0, e - 52));
+    for (const double height : {1.0, 3.0, 5.0}) {
+      for (int move = 0; move < 9; ++move) {
+        std::array<Point2, 4> p = {Point2{0, 0}, Point2{width, 0}, Point2{width, height}, Point2{0, height}};
+        const double step_x = std::ldexp(1.0, std::max(0, e - 52));
+        Point2& moved = p[move % 4];
+        if (move >= 1) moved.y += (move % 2 ? 1.0 : -1.0);
+        if (move >= 5) moved.x += (moved.x == 0 ? 1.0 : step_x) * (move % 3 ? 1.0 : -1.0);
+        for (int order = 0; order < 6; ++order) {
+          std::shuffle(p.begin(), p.end(), rng);
+          check.incircle(p[0], p[1], p[2], p[3]);
+          check.incircle({-p[0].x, p[0].y}, {-p[1].x, p[1].y}, {-p[2].x, p[2].y}, {-p[3].x, p[3].y});
+        }
+      }
+    }
+  }
+  EXPECT_EQ(check.mismatches(), 0);
+  EXPECT_GT(check.zeros(), 100);
+  EXPECT_GT(check.nonzeros(), 1000);
+}
+
 // Four points rounded from a circle, the last moved by a few ulps.
 std::array<Point2, 4> near_cocircular(std::mt19937_64& rng, Point2 centre, double radius) {
   std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);

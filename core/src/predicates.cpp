@@ -13,8 +13,9 @@
 //     by Sterbenz's lemma) it is already the exact answer.
 //  C. B plus a first-order floating-point correction for the rounding of the
 //     differences, against a tighter bound.
-//  L. (incircle) Exact differences on a small power-of-two lattice: the
-//     determinant in 128-bit integers (see incircle_on_lattice).
+//  L. (incircle) Exact differences on a power-of-two lattice of at most
+//     2^62 steps: the determinant in 128- or 256-bit integers (see
+//     incircle_on_lattice). It runs before B, which it replaces there.
 //  D. The exact determinant in expansion arithmetic: for orient2d, B plus
 //     the exact products involving the rounding errors of the differences;
 //     for incircle, recomputed from the coordinates themselves.
@@ -354,11 +355,60 @@ Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Poi
   return sign_of(fast_expansion_sum(ab_terms, cd_terms).sign());
 }
 
+// A signed 256-bit integer: four 64-bit limbs, least significant first, in
+// two's complement. Only what stage L's wide case needs.
+struct Int256 {
+  std::uint64_t limb[4];
+};
+
+using Unsigned128 = unsigned __int128;
+
+// x * y, for x and y below 2^127.
+Int256 times_wide(Unsigned128 x, Unsigned128 y) {
+  const auto x0 = static_cast<std::uint64_t>(x), x1 = static_cast<std::uint64_t>(x >> 64);
+  const auto y0 = static_cast<std::uint64_t>(y), y1 = static_cast<std::uint64_t>(y >> 64);
+  const Unsigned128 low = Unsigned128(x0) * y0, cross0 = Unsigned128(x0) * y1, cross1 = Unsigned128(x1) * y0;
+  const Unsigned128 middle = (low >> 64) + static_cast<std::uint64_t>(cross0) + static_cast<std::uint64_t>(cross1);
+  const Unsigned128 high = Unsigned128(x1) * y1 + (cross0 >> 64) + (cross1 >> 64) + (middle >> 64);
+  return {{static_cast<std::uint64_t>(low), static_cast<std::uint64_t>(middle), static_cast<std::uint64_t>(high),
+           static_cast<std::uint64_t>(high >> 64)}};
+}
+
+Int256 negated(const Int256& v) {
+  Int256 r;
+  unsigned carry = 1;
+  for (int i = 0; i < 4; ++i) {
+    const Unsigned128 sum = Unsigned128(~v.limb[i]) + carry;
+    r.limb[i] = static_cast<std::uint64_t>(sum);
+    carry = static_cast<unsigned>(sum >> 64);
+  }
+  return r;
+}
+
+Int256 operator+(const Int256& u, const Int256& v) {
+  Int256 r;
+  Unsigned128 carry = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Unsigned128 sum = Unsigned128(u.limb[i]) + v.limb[i] + carry;
+    r.limb[i] = static_cast<std::uint64_t>(sum);
+    carry = sum >> 64;
+  }
+  return r;
+}
+
+Sign sign_of(const Int256& v) {
+  if (v.limb[3] >> 63) return Sign::negative;
+  return (v.limb[0] | v.limb[1] | v.limb[2] | v.limb[3]) ? Sign::positive : Sign::zero;
+}
+
 // Stage L, for lattices: when the six differences are exact and are all
-// integers times one power of two 2^k, below 2^30 in those units, the
-// determinant is an integer below 2^124 in units of 2^4k and is computed
-// exactly in 128-bit arithmetic. Integer grids and DEM lattices land here
-// on every exact tie (where stage A cannot decide), and this costs a few
+// integers times one power of two 2^k, the determinant is an integer in
+// units of 2^4k. Below 2^30 in those units it is below 2^124 and computed in
+// 128-bit arithmetic; below 2^62, in 256 bits (each lift times minor below
+// 2^250). Integer grids and DEM lattices land here on every exact tie (where
+// stage A cannot decide), and so do the near-ties of a lattice with rounded
+// coordinates (i / 316: 53 significant bits, differences spanning about
+// 55), whose differences are exact by Sterbenz's lemma. This costs a few
 // multiplications where the expansions of stage B cost about a hundred
 // nanoseconds. Returns false (and leaves `sign`) when the input is not such
 // a lattice.
@@ -383,16 +433,27 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
     sign = Sign::zero;
     return true;
   }
-  if (highest - lowest > 29 || lowest < -1023 || lowest > 1022) return false;
+  if (highest - lowest > 61 || lowest < -1023 || lowest > 1022) return false;
   // 2^-lowest, built from its bits (std::ldexp is a library call).
   const double unit = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - lowest) << 52);
-  std::int64_t m[6];
+  std::int64_t m[6];  // Below 2^(highest - lowest + 1) in magnitude.
   for (int i = 0; i < 6; ++i) m[i] = static_cast<std::int64_t>(difference[i] * unit);  // Exact: a power of two.
   using Wide128 = __int128;
-  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };    // < 2^61.
+  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };
   const auto minor = [&](int p, int q, int r, int t) { return Wide128(m[p]) * m[q] - Wide128(m[r]) * m[t]; };
-  const Wide128 det = lift(0, 1) * minor(2, 5, 4, 3) + lift(2, 3) * minor(4, 1, 0, 5) + lift(4, 5) * minor(0, 3, 2, 1);
-  sign = det > 0 ? Sign::positive : (det < 0 ? Sign::negative : Sign::zero);
+  if (highest - lowest <= 29) {  // Lifts and minors below 2^61.
+    const Wide128 det =
+        lift(0, 1) * minor(2, 5, 4, 3) + lift(2, 3) * minor(4, 1, 0, 5) + lift(4, 5) * minor(0, 3, 2, 1);
+    sign = det > 0 ? Sign::positive : (det < 0 ? Sign::negative : Sign::zero);
+    return true;
+  }
+  // Lifts and minors below 2^125.
+  const auto term = [&](int x, int y, Wide128 minor_value) {
+    const Int256 magnitude = times_wide(static_cast<Unsigned128>(lift(x, y)),
+                                        static_cast<Unsigned128>(minor_value < 0 ? -minor_value : minor_value));
+    return minor_value < 0 ? negated(magnitude) : magnitude;
+  };
+  sign = sign_of(term(0, 1, minor(2, 5, 4, 3)) + term(2, 3, minor(4, 1, 0, 5)) + term(4, 5, minor(0, 3, 2, 1)));
   return true;
 }
 
