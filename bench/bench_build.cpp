@@ -409,6 +409,8 @@ std::vector<Dataset> make_datasets(const Config& config) {
   add("gaussian-1e5", "gaussian", "normal, centre (0.5,0.5), sigma 0.2", 3, 5, true,
       [&] { return gaussian_points(100000, s + 2); });
   add("grid-316", "grid", "316x316 integer grid (cocircular)", 3, 5, false, [&] { return grid_points(316); });
+  add("lattice-316", "lattice", "316x316 lattice i/316 (rounded: near-cocircular)", 3, 5, false,
+      [&] { return rounded_lattice_points(316); });
   if (!config.quick) {
     add("uniform-1e6", "uniform", "uniform in [0,1)^2", 2, 3, true, [&] { return uniform_points(1000000, s + 3); });
     add("gaussian-1e6", "gaussian", "normal, centre (0.5,0.5), sigma 0.2", 2, 3, true,
@@ -633,7 +635,7 @@ void usage() {
                "  default   10^5 sets (R=3, bulk builds R=5) and 10^6 sets (R=2, bulk builds R=3);\n"
                "  --quick: 10^5 sets only; --large: adds uniform 10^7 (R=1); --reps R: R for everything\n"
                "  contenders: ours-bulk ours-bulk-2t ours-bucketing cgal-range ours-online-dag ours-online-walk cgal-hierarchy\n"
-               "  datasets:   uniform-1e5 gaussian-1e5 grid-316 uniform-1e6 gaussian-1e6 grid-1000 uniform-1e7\n";
+               "  datasets:   uniform-1e5 gaussian-1e5 grid-316 lattice-316 uniform-1e6 gaussian-1e6 grid-1000 uniform-1e7\n";
 }
 
 Config parse(int argc, char** argv) {

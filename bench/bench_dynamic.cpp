@@ -421,6 +421,7 @@ int main(int argc, char** argv) {
     if ((quick && n > 100000) || pathological_only || steady_only) break;
     deletion(uniform_points(n, 1), "uniform");
     deletion(grid_points(n == 100000 ? 316 : 1000), "grid");
+    if (n == 100000) deletion(rounded_lattice_points(316), "lattice");
   }
   if (!deletion_only) {
     if (!pathological_only) steady_state(quick ? 10000 : 100000, quick ? 100000 : 1000000, steady_walk);
