@@ -1,7 +1,8 @@
 // Stage A of the exact in-circle predicate (predicates.cpp): the determinant
 // in floating point with Shewchuk's error bound, which settles almost every
 // call. It is inline for the insertion's loop of in-circle tests
-// (FramePredicates::in_circle_inline): out of line, GCC kept it out of that
+// (FramePredicates::in_circle_inline), and for a removal's decision tree
+// (removal_trees.cpp): out of line, GCC kept it out of the insertion's
 // loop in the full programs (the CLI, the benchmarks), which cost 7% of a
 // bulk build's instructions. What it cannot prove goes to the exact stages,
 // out of line. Like them it needs a*b+c left uncontracted (-ffp-contract=off,
