@@ -62,6 +62,7 @@ struct StarTree {
 
 // Every triangle of positions i < j < l of a k-gon (k <= 8), as a bit:
 // C(8, 3) = 56 of them.
+static_assert(kMaxTreeDegree <= 8, "a triangulation's triangles are the bits of one 64-bit word");
 std::uint64_t triangle_bit(int i, int j, int l) {
   static const std::array<std::array<std::array<std::int8_t, kMaxTreeDegree>, kMaxTreeDegree>, kMaxTreeDegree>
       index = [] {
