@@ -98,10 +98,18 @@ Sign in_circle_tie(const Point2& a, const Point2& b, const Point2& c, const Poin
     int sign;
     const Point2 *u, *v, *w;
   };
-  std::array<Term, 4> terms{{{&a, +1, &b, &c, &d}, {&b, -1, &a, &c, &d}, {&c, +1, &a, &b, &d}, {&d, -1, &a, &b, &c}}};
-  std::sort(terms.begin(), terms.end(),
-            [](const Term& s, const Term& t) { return lexicographically_less(*s.point, *t.point); });
-  for (const Term& term : terms) {
+  const std::array<Term, 4> terms{
+      {{&a, +1, &b, &c, &d}, {&b, -1, &a, &c, &d}, {&c, +1, &a, &b, &d}, {&d, -1, &a, &b, &c}}};
+  // The terms by rank, taken one at a time (the first nearly always
+  // decides): the smallest point not yet taken, the earliest of equal ones,
+  // which is the order a stable sort gives.
+  std::array<bool, 4> taken{};
+  for (int round = 0; round < 4; ++round) {
+    int next = -1;
+    for (int i = 0; i < 4; ++i)
+      if (!taken[i] && (next < 0 || lexicographically_less(*terms[i].point, *terms[next].point))) next = i;
+    taken[next] = true;
+    const Term& term = terms[next];
     const Sign o = orient2d(*term.u, *term.v, *term.w);
     if (o != Sign::zero) return term.sign > 0 ? o : -o;
   }
