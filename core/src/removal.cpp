@@ -10,8 +10,9 @@
 // D_Gamma, the inverse of an edge split).
 //
 // Outside the history DAG the same outcome is reached in place: D_Gamma from
-// Gamma's own vertices (removal_ears.cpp) and UnSwap's outcome written at
-// once (removal_unswap.cpp); this file gathers the star and dispatches.
+// Gamma's own vertices (removal_trees.cpp, removal_ears.cpp) and UnSwap's
+// outcome written at once (removal_unswap.cpp); this file gathers the star
+// and dispatches.
 #include <algorithm>
 #include <cassert>
 
@@ -369,10 +370,11 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   // Any exact way to D_Gamma serves: it is unique under the perturbation,
   // and so is UnSwap's order along it, so the swaps, and with them the DAG's
   // new nodes, are the same. A small finite star is decided by a tree of
-  // in-circle tests among its vertices (removal_trees.cpp): about five tests,
-  // some 600 instructions, where the ears' ordering and proofs took 2 400. Ears need the
-  // in-circle test with a frame vertex as the fourth point only against a
-  // finite circle (where it is always outside), so at most one frame vertex.
+  // in-circle tests among its vertices (removal_trees.cpp): about five
+  // tests, some 600 instructions, where the ears' ordering and proofs took
+  // 2 400. Ears need the in-circle test with a frame vertex as the fourth
+  // point only against a finite circle (where it is always outside), so at
+  // most one frame vertex.
   const bool by_ears = options_.removal == RemovalMethod::automatic;
   if (by_ears && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();

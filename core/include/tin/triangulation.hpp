@@ -63,8 +63,9 @@ enum class InsertionOrder : std::uint8_t {
 // removed vertex's neighbours. Both give the same triangles and the same swaps
 // (D_Gamma is unique under the perturbation); they differ in cost only.
 enum class RemovalMethod : std::uint8_t {
-  automatic,           // A star of at most 16 vertices (and at most one frame vertex) is triangulated
-                       // in place by cutting ears with empty circles, otherwise as star_triangulation;
+  automatic,           // A star of 5 to 8 finite vertices is decided in place by a tree of in-circle
+                       // tests, one of at most 16 (and at most one frame vertex) by cutting ears with
+                       // empty circles, otherwise as star_triangulation;
                        // outside the DAG UnSwap's outcome is then written at once, with it the DAG
                        // follows UnSwap flip by flip, as the paper's way (the same nodes).
   star_triangulation,  // Always the paper's way: the star's vertices inserted into a scratch triangulation.
