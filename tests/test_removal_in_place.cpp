@@ -258,7 +258,7 @@ TEST(RemovalInPlace, SameTrianglesAndChangesAsThePapersWay) {
 }
 
 TEST(RemovalInPlace, DecisionTreesGiveThePapersStars) {
-  // Nearly every vertex of these sets has 5 to 8 finite neighbours, whose
+  // Most vertices of these sets have 5 to 8 finite neighbours, whose
   // D_Gamma a decision tree finds (removal_trees.cpp): random points, where
   // the filter decides, and lattices and rings, where most tests are exact
   // ties that the perturbation breaks. Every vertex is removed in a random
@@ -286,8 +286,8 @@ TEST(RemovalInPlace, DecisionTreesGiveThePapersStars) {
       }
     }
     EXPECT_EQ(trees.vertex_count(), 0u);
-    // Most removals were the trees' (58-82% here; the rest: hull vertices, a star of
-    // three or four, or more than eight, and the last few vertices).
+    // Most removals were the trees' (58-82% here; the rest: hull vertices,
+    // stars of three or four or of more than eight, the last few vertices).
     EXPECT_GT(trees.statistics().tree_removals, victims.size() / 2);
     EXPECT_EQ(trees.statistics().deletion_swaps, paper.statistics().deletion_swaps);
   }
