@@ -61,19 +61,10 @@ struct StarTree {
 };
 
 // Every triangle of positions i < j < l of a k-gon (k <= 8), as a bit:
-// C(8, 3) = 56 of them.
+// its rank among the C(8, 3) = 56 of them, C(l, 3) + C(j, 2) + C(i, 1).
 static_assert(kMaxTreeDegree <= 8, "a triangulation's triangles are the bits of one 64-bit word");
 std::uint64_t triangle_bit(int i, int j, int l) {
-  static const std::array<std::array<std::array<std::int8_t, kMaxTreeDegree>, kMaxTreeDegree>, kMaxTreeDegree>
-      index = [] {
-        std::array<std::array<std::array<std::int8_t, kMaxTreeDegree>, kMaxTreeDegree>, kMaxTreeDegree> numbered{};
-        std::int8_t next = 0;
-        for (int a = 0; a < kMaxTreeDegree; ++a)
-          for (int b = a + 1; b < kMaxTreeDegree; ++b)
-            for (int c = b + 1; c < kMaxTreeDegree; ++c) numbered[a][b][c] = next++;
-        return numbered;
-      }();
-  return std::uint64_t{1} << index[i][j][l];
+  return std::uint64_t{1} << (l * (l - 1) * (l - 2) / 6 + j * (j - 1) / 2 + i);
 }
 
 // The triangulations of the polygon from position `first` to `last` (the
