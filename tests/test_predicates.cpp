@@ -492,6 +492,42 @@ TEST(Orient2d, ExactlyCollinear) {
   EXPECT_GT(through_origin.naive_wrong(), 100) << "the naive formula should break exact ties";
 }
 
+// Exact differences whose two products round to the same double but differ
+// exactly: a - c = (1 + j 2^-k, 1 + 2j 2^-k), b - c = (1, 1 + j 2^-k) give
+// (1 + j 2^-k)^2 - (1 + 2j 2^-k) = j^2 2^-2k, below half an ulp of the
+// products for j < 2^(k - 26.5). Scaled, swapped, negated and moved to
+// offsets on their own lattice, so the differences stay exact. The sign then
+// lies in the products' rounding errors alone.
+TEST(Orient2d, ExactDifferencesWhoseProductsRoundEqual) {
+  std::mt19937_64 rng(16);
+  Checker check;
+  int rounded_equal = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const int k = 27 + static_cast<int>(rng() % 6);
+    const double j = static_cast<double>(1 + rng() % (std::uint64_t{1} << (k - 27)));
+    const int e = static_cast<int>(rng() % 61) - 30;
+    const double p = std::ldexp(1.0 + std::ldexp(j, -k), e), q = std::ldexp(1.0 + std::ldexp(2 * j, -k), e);
+    const double one = std::ldexp(1.0, e);
+    Point2 u{p, q}, v{one, p};
+    if (rng() & 1) u = {u.y, u.x}, v = {v.y, v.x};
+    if (rng() & 1) u = {-u.x, -u.y}, v = {-v.x, -v.y};
+    const auto offset = [&] {
+      return std::ldexp(static_cast<double>(static_cast<std::int64_t>(rng() % (1 << 20)) - (1 << 19)), e - k + 20);
+    };
+    const Point2 c{offset(), offset()};
+    const Point2 a{c.x + u.x, c.y + u.y}, b{c.x + v.x, c.y + v.y};
+    ASSERT_EQ(a.x - c.x, u.x);
+    ASSERT_EQ(b.y - c.y, v.y);
+    if ((a.x - c.x) * (b.y - c.y) == (a.y - c.y) * (b.x - c.x)) ++rounded_equal;
+    check.orient(a, b, c);
+    check.orient(b, c, a);
+    check.orient(b, a, c);
+  }
+  EXPECT_EQ(check.mismatches(), 0);
+  EXPECT_EQ(check.zeros(), 0);
+  EXPECT_GT(rounded_equal, 2000) << "the products should mostly round to the same double";
+}
+
 TEST(Orient2d, PointsOneUlpApart) {
   std::mt19937_64 rng(14);
   Checker check;

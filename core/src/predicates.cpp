@@ -47,6 +47,7 @@ using detail::Expansion;
 using detail::fast_expansion_sum;
 using detail::scale_expansion;
 using detail::two_by_two;
+using detail::two_product;
 using detail::two_diff_tail;
 using namespace detail::error_bounds;
 
@@ -65,15 +66,24 @@ constexpr double kOrientMax = 0x1p+400;
 constexpr double kIncircleMin = 0x1p-170;
 constexpr double kIncircleMax = 0x1p+170;
 
+// A double's bits but the sign: the magnitude's bits.
+constexpr std::uint64_t kMagnitudeBits = ~(std::uint64_t(1) << 63);
+
 bool coordinates_in_range(const Point2* const* points, int count, double lo, double hi) {
+  // Nonnegative doubles are ordered as their bit patterns, so the test is on
+  // the largest and the smallest nonzero magnitude, as integers, without a
+  // branch per coordinate (a branch each was most of the exact stages' cost
+  // on a lattice's ties). A zero's m - 1 wraps to the largest integer and
+  // leaves the smallest alone; NaN's patterns lie above infinity's and fail.
+  std::uint64_t largest = 0, smallest_less_one = ~std::uint64_t(0);
   for (int i = 0; i < count; ++i) {
     for (const double v : {points[i]->x, points[i]->y}) {
-      const double m = std::fabs(v);
-      // Written so that NaN fails.
-      if (!(m == 0.0 || (m >= lo && m <= hi))) return false;
+      const std::uint64_t m = std::bit_cast<std::uint64_t>(v) & kMagnitudeBits;
+      largest = std::max(largest, m);
+      smallest_less_one = std::min(smallest_less_one, m - 1);
     }
   }
-  return true;
+  return largest <= std::bit_cast<std::uint64_t>(hi) && smallest_less_one >= std::bit_cast<std::uint64_t>(lo) - 1;
 }
 
 using detail::sign_of;  // Of a double (stage_a.hpp).
@@ -273,20 +283,31 @@ Sign orient2d_adaptive(const Point2& a, const Point2& b, const Point2& c, double
   const double bcx = b.x - c.x;
   const double acy = a.y - c.y;
   const double bcy = b.y - c.y;
+  const double acx_tail = two_diff_tail(a.x, c.x, acx);
+  const double bcx_tail = two_diff_tail(b.x, c.x, bcx);
+  const double acy_tail = two_diff_tail(a.y, c.y, acy);
+  const double bcy_tail = two_diff_tail(b.y, c.y, bcy);
+
+  // Exact differences (every tie of a lattice, and the close points of
+  // Sterbenz's lemma): the determinant is the difference of the exact
+  // products acx*bcy and acy*bcx. Rounding is monotonic, so rounded
+  // products that differ are ordered as the exact ones are; equal ones
+  // leave the sign to the products' rounding errors, which Two-Product
+  // gives exactly (nothing is subnormal in range). Stage B's expansion
+  // would give the same sign at several times the cost.
+  if (acx_tail == 0.0 && acy_tail == 0.0 && bcx_tail == 0.0 && bcy_tail == 0.0) {
+    double left = 0.0, left_error = 0.0, right = 0.0, right_error = 0.0;
+    two_product(acx, bcy, left, left_error);
+    two_product(acy, bcx, right, right_error);
+    if (left != right) return left > right ? Sign::positive : Sign::negative;
+    return left_error > right_error ? Sign::positive : (left_error < right_error ? Sign::negative : Sign::zero);
+  }
 
   // B: acx*bcy - acy*bcx exactly.
   const Expansion<4> exact_rounded = two_by_two(acx, bcy, acy, bcx);
   double det = exact_rounded.estimate();
   double errbound = kCcwErrBoundB * detsum;
   if (det > errbound || -det > errbound) return sign_of(det);
-
-  const double acx_tail = two_diff_tail(a.x, c.x, acx);
-  const double bcx_tail = two_diff_tail(b.x, c.x, bcx);
-  const double acy_tail = two_diff_tail(a.y, c.y, acy);
-  const double bcy_tail = two_diff_tail(b.y, c.y, bcy);
-  if (acx_tail == 0.0 && acy_tail == 0.0 && bcx_tail == 0.0 && bcy_tail == 0.0) {
-    return sign_of(exact_rounded.sign());  // the differences were exact, so B is
-  }
 
   // C: add the terms linear in the tails, computed in floating point.
   errbound = kCcwErrBoundC * detsum + kResultErrBound * std::fabs(det);
@@ -417,36 +438,49 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
                          const double (&difference)[6], Sign& sign) {
   const double minuend[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
   const double subtrahend[6] = {d.x, d.y, d.x, d.y, d.x, d.y};
-  int lowest = 1 << 20, highest = -(1 << 20);
+  // Magnitudes are ordered as their bits, and a zero of either sign has
+  // none of them.
+  std::uint64_t tails = 0;    // The rounding errors' bits, together.
+  std::uint64_t largest = 0;  // The largest difference's magnitude, as bits.
   for (int i = 0; i < 6; ++i) {
-    if (two_diff_tail(minuend[i], subtrahend[i], difference[i]) != 0.0) return false;  // Rounded.
-    if (difference[i] == 0.0) continue;
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(difference[i]);
-    const int biased_exponent = static_cast<int>((bits >> 52) & 0x7FF);
-    if (biased_exponent == 0) return false;  // Subnormal: leave it to the general stages.
-    const std::uint64_t significand = (bits & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
-    const int high = biased_exponent - 1023;  // 2^high <= |difference| < 2^(high + 1).
-    highest = std::max(highest, high);
-    lowest = std::min(lowest, high - 52 + std::countr_zero(significand));
+    tails |= std::bit_cast<std::uint64_t>(two_diff_tail(minuend[i], subtrahend[i], difference[i]));
+    largest = std::max(largest, std::bit_cast<std::uint64_t>(difference[i]) & kMagnitudeBits);
   }
-  if (highest < lowest) {  // Every difference is zero: four equal points.
+  if ((tails & kMagnitudeBits) != 0) return false;  // A difference was rounded.
+  if (largest == 0) {  // Four equal points.
     sign = Sign::zero;
     return true;
   }
-  if (highest - lowest > 61 || lowest < -1023 || lowest > 1022) return false;
-  // 2^-lowest, built from its bits (std::ldexp is a library call).
-  const double unit = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - lowest) << 52);
-  std::int64_t m[6];  // Below 2^(highest - lowest + 1) in magnitude.
-  for (int i = 0; i < 6; ++i) m[i] = static_cast<std::int64_t>(difference[i] * unit);  // Exact: a power of two.
+  // The caller checked the coordinates' range, so nothing here is
+  // subnormal, and every difference is below 2^(highest + 1). Scaled by
+  // 2^(top - highest), the differences lie below 2^(top + 1), and they are
+  // all integers exactly when they are multiples of one power of two
+  // spanning at most top bits. The remainders' bits are all zero then (x - x
+  // is +0).
+  const int highest = static_cast<int>(largest >> 52) - 1023;
+  std::int64_t m[6];
+  const auto scaled_to_integers = [&](int top) {
+    const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + top - highest) << 52);
+    std::uint64_t remainders = 0;
+    for (int i = 0; i < 6; ++i) {
+      const double scaled = difference[i] * scale;  // Exact: a power of two.
+      m[i] = static_cast<std::int64_t>(scaled);
+      remainders |= std::bit_cast<std::uint64_t>(static_cast<double>(m[i]) - scaled);
+    }
+    return remainders == 0;
+  };
   using Wide128 = __int128;
-  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };
-  const auto minor = [&](int p, int q, int r, int t) { return Wide128(m[p]) * m[q] - Wide128(m[r]) * m[t]; };
-  if (highest - lowest <= 29) {  // Lifts and minors below 2^61.
-    const Wide128 det =
-        lift(0, 1) * minor(2, 5, 4, 3) + lift(2, 3) * minor(4, 1, 0, 5) + lift(4, 5) * minor(0, 3, 2, 1);
+  if (scaled_to_integers(29)) {  // Lifts and minors below 2^61, in 64 bits; each term below 2^122.
+    const auto lift = [&](int x, int y) { return m[x] * m[x] + m[y] * m[y]; };
+    const auto minor = [&](int p, int q, int r, int t) { return m[p] * m[q] - m[r] * m[t]; };
+    const Wide128 det = Wide128(lift(0, 1)) * minor(2, 5, 4, 3) + Wide128(lift(2, 3)) * minor(4, 1, 0, 5) +
+                        Wide128(lift(4, 5)) * minor(0, 3, 2, 1);
     sign = det > 0 ? Sign::positive : (det < 0 ? Sign::negative : Sign::zero);
     return true;
   }
+  if (!scaled_to_integers(61)) return false;  // More than 61 bits apart.
+  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };
+  const auto minor = [&](int p, int q, int r, int t) { return Wide128(m[p]) * m[q] - Wide128(m[r]) * m[t]; };
   // Lifts and minors below 2^125.
   const auto term = [&](int x, int y, Wide128 minor_value) {
     const Int256 magnitude = times_wide(static_cast<Unsigned128>(lift(x, y)),
