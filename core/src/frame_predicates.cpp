@@ -93,25 +93,26 @@ Sign in_circle_tie(const Point2& a, const Point2& b, const Point2& c, const Poin
   // d - inside(a,b,c) after lifting p to |p|^2 + eps^rank(p): the determinant gains
   //   + eps^ra * O(b,c,d) - eps^rb * O(a,c,d) + eps^rc * O(a,b,d) - eps^rd * O(a,b,c).
   // The term of the lowest rank (lexicographically smallest point) dominates.
-  struct Term {
-    const Point2* point;
-    int sign;
-    const Point2 *u, *v, *w;
+  const Point2* const points[4] = {&a, &b, &c, &d};
+  // Term i: the orientation of the other three in their order, negated for b and d.
+  const auto term = [&](int i) {
+    const Sign o = orient2d(*points[i == 0 ? 1 : 0], *points[i <= 1 ? 2 : 1], *points[i <= 2 ? 3 : 2]);
+    return (i & 1) ? -o : o;
   };
-  const std::array<Term, 4> terms{
-      {{&a, +1, &b, &c, &d}, {&b, -1, &a, &c, &d}, {&c, +1, &a, &b, &d}, {&d, -1, &a, &b, &c}}};
   // The terms by rank, taken one at a time (the first nearly always
   // decides): the smallest point not yet taken, the earliest of equal ones,
   // which is the order a stable sort gives.
-  std::array<bool, 4> taken{};
-  for (int round = 0; round < 4; ++round) {
+  int first = 0;
+  for (int i = 1; i < 4; ++i)
+    if (lexicographically_less(*points[i], *points[first])) first = i;
+  if (const Sign decided = term(first); decided != Sign::zero) return decided;
+  unsigned taken = 1u << first;
+  for (int round = 1; round < 4; ++round) {
     int next = -1;
     for (int i = 0; i < 4; ++i)
-      if (!taken[i] && (next < 0 || lexicographically_less(*terms[i].point, *terms[next].point))) next = i;
-    taken[next] = true;
-    const Term& term = terms[next];
-    const Sign o = orient2d(*term.u, *term.v, *term.w);
-    if (o != Sign::zero) return term.sign > 0 ? o : -o;
+      if (!(taken >> i & 1) && (next < 0 || lexicographically_less(*points[i], *points[next]))) next = i;
+    taken |= 1u << next;
+    if (const Sign decided = term(next); decided != Sign::zero) return decided;
   }
   return Sign::zero;  // Only when d coincides with a vertex of the triangle.
 }
