@@ -13,9 +13,11 @@
 //     by Sterbenz's lemma) it is already the exact answer.
 //  C. B plus a first-order floating-point correction for the rounding of the
 //     differences, against a tighter bound.
-//  L. (incircle) Exact differences on a power-of-two lattice of at most
-//     2^62 steps: the determinant in 128- or 256-bit integers (see
-//     incircle_on_lattice). It runs before B, which it replaces there.
+//  L. Exact differences, before B and before the range check below, which
+//     they do not need. For incircle, on a power-of-two lattice of at most
+//     2^62 steps: the determinant in 64-, 128- or 256-bit integers (see
+//     incircle_on_lattice). For orient2d: the rounded products compared,
+//     and on a tie their rounding errors (see orient2d_adaptive).
 //  D. The exact determinant in expansion arithmetic: for orient2d, B plus
 //     the exact products involving the rounding errors of the differences;
 //     for incircle, recomputed from the coordinates themselves.
@@ -24,10 +26,10 @@
 // intermediate value overflows or underflows. Stage A checks cheaply that
 // none of its own products can underflow (an overflow only produces inf or NaN,
 // which never passes its test). Stages B-D run only when every coordinate is
-// zero or within a magnitude range for which that is guaranteed; any other
-// finite input, however unlikely in a terrain, is settled by exact big-integer
-// arithmetic (wide_orient2d, wide_incircle), so the signs are exact for all
-// finite doubles.
+// zero or within a magnitude range for which that is guaranteed (stage L
+// checks what it needs itself); any other finite input, however unlikely in
+// a terrain, is settled by exact big-integer arithmetic (wide_orient2d,
+// wide_incircle), so the signs are exact for all finite doubles.
 #include "tin/predicates.hpp"
 
 #include <algorithm>
@@ -69,21 +71,24 @@ constexpr double kIncircleMax = 0x1p+170;
 // A double's bits but the sign: the magnitude's bits.
 constexpr std::uint64_t kMagnitudeBits = ~(std::uint64_t(1) << 63);
 
-bool coordinates_in_range(const Point2* const* points, int count, double lo, double hi) {
+bool values_in_range(const double* values, int count, double lo, double hi) {
   // Nonnegative doubles are ordered as their bit patterns, so the test is on
   // the largest and the smallest nonzero magnitude, as integers, without a
-  // branch per coordinate (a branch each was most of the exact stages' cost
-  // on a lattice's ties). A zero's m - 1 wraps to the largest integer and
+  // branch per value. A zero's m - 1 wraps to the largest integer and
   // leaves the smallest alone; NaN's patterns lie above infinity's and fail.
   std::uint64_t largest = 0, smallest_less_one = ~std::uint64_t(0);
   for (int i = 0; i < count; ++i) {
-    for (const double v : {points[i]->x, points[i]->y}) {
-      const std::uint64_t m = std::bit_cast<std::uint64_t>(v) & kMagnitudeBits;
-      largest = std::max(largest, m);
-      smallest_less_one = std::min(smallest_less_one, m - 1);
-    }
+    const std::uint64_t m = std::bit_cast<std::uint64_t>(values[i]) & kMagnitudeBits;
+    largest = std::max(largest, m);
+    smallest_less_one = std::min(smallest_less_one, m - 1);
   }
   return largest <= std::bit_cast<std::uint64_t>(hi) && smallest_less_one >= std::bit_cast<std::uint64_t>(lo) - 1;
+}
+
+bool coordinates_in_range(const Point2* const* points, int count, double lo, double hi) {
+  double values[8];
+  for (int i = 0; i < count; ++i) values[2 * i] = points[i]->x, values[2 * i + 1] = points[i]->y;
+  return values_in_range(values, 2 * count, lo, hi);
 }
 
 using detail::sign_of;  // Of a double (stage_a.hpp).
@@ -274,8 +279,9 @@ Sign wide_incircle(const Point2& a, const Point2& b, const Point2& c, const Poin
 
 // ---------------------------------------------------------------------------
 // orient2d stages B-D. detsum is stage A's |acx*bcy| + |acy*bcx|, which
-// scales all the error bounds.
-Sign orient2d_adaptive(const Point2& a, const Point2& b, const Point2& c, double detsum) {
+// scales all the error bounds. Out of line: the exact differences of
+// orient2d_adaptive() below settle most of the calls that get past stage A.
+[[gnu::noinline]] Sign orient2d_general(const Point2& a, const Point2& b, const Point2& c, double detsum) {
   const Point2* const points[3] = {&a, &b, &c};
   if (!coordinates_in_range(points, 3, kOrientMin, kOrientMax)) return wide_orient2d(a, b, c);
 
@@ -283,31 +289,20 @@ Sign orient2d_adaptive(const Point2& a, const Point2& b, const Point2& c, double
   const double bcx = b.x - c.x;
   const double acy = a.y - c.y;
   const double bcy = b.y - c.y;
-  const double acx_tail = two_diff_tail(a.x, c.x, acx);
-  const double bcx_tail = two_diff_tail(b.x, c.x, bcx);
-  const double acy_tail = two_diff_tail(a.y, c.y, acy);
-  const double bcy_tail = two_diff_tail(b.y, c.y, bcy);
-
-  // Exact differences (every tie of a lattice, and the close points of
-  // Sterbenz's lemma): the determinant is the difference of the exact
-  // products acx*bcy and acy*bcx. Rounding is monotonic, so rounded
-  // products that differ are ordered as the exact ones are; equal ones
-  // leave the sign to the products' rounding errors, which Two-Product
-  // gives exactly (nothing is subnormal in range). Stage B's expansion
-  // would give the same sign at several times the cost.
-  if (acx_tail == 0.0 && acy_tail == 0.0 && bcx_tail == 0.0 && bcy_tail == 0.0) {
-    double left = 0.0, left_error = 0.0, right = 0.0, right_error = 0.0;
-    two_product(acx, bcy, left, left_error);
-    two_product(acy, bcx, right, right_error);
-    if (left != right) return left > right ? Sign::positive : Sign::negative;
-    return left_error > right_error ? Sign::positive : (left_error < right_error ? Sign::negative : Sign::zero);
-  }
 
   // B: acx*bcy - acy*bcx exactly.
   const Expansion<4> exact_rounded = two_by_two(acx, bcy, acy, bcx);
   double det = exact_rounded.estimate();
   double errbound = kCcwErrBoundB * detsum;
   if (det > errbound || -det > errbound) return sign_of(det);
+
+  const double acx_tail = two_diff_tail(a.x, c.x, acx);
+  const double bcx_tail = two_diff_tail(b.x, c.x, bcx);
+  const double acy_tail = two_diff_tail(a.y, c.y, acy);
+  const double bcy_tail = two_diff_tail(b.y, c.y, bcy);
+  if (acx_tail == 0.0 && acy_tail == 0.0 && bcx_tail == 0.0 && bcy_tail == 0.0) {
+    return sign_of(exact_rounded.sign());  // the differences were exact, so B is
+  }
 
   // C: add the terms linear in the tails, computed in floating point.
   errbound = kCcwErrBoundC * detsum + kResultErrBound * std::fabs(det);
@@ -322,6 +317,36 @@ Sign orient2d_adaptive(const Point2& a, const Point2& b, const Point2& c, double
   const auto full =
       fast_expansion_sum(linear2, two_by_two(acx_tail, bcy_tail, acy_tail, bcx_tail));
   return sign_of(full.sign());
+}
+
+// Exact differences (every tie of a lattice, and the close points of
+// Sterbenz's lemma) first: the determinant is then the difference of the
+// exact products acx*bcy and acy*bcx. Rounding is monotonic, also into the
+// subnormals and to infinity, so rounded products that differ are ordered as
+// the exact ones are, whatever the magnitudes. Equal ones leave the sign to
+// the products' rounding errors, which Two-Product gives exactly when the
+// differences are in the range of the stages' argument above (degree 2 in
+// them: nothing underflows); a product of zero is then exact too.
+// Out of line, as stage A's callers need it (see stage_a.hpp).
+[[gnu::noinline]] Sign orient2d_adaptive(const Point2& a, const Point2& b, const Point2& c, double detsum) {
+  const double acx = a.x - c.x;
+  const double bcx = b.x - c.x;
+  const double acy = a.y - c.y;
+  const double bcy = b.y - c.y;
+  // Non-finite input gives a non-finite or NaN tail, never zero.
+  if (two_diff_tail(a.x, c.x, acx) == 0.0 && two_diff_tail(a.y, c.y, acy) == 0.0 &&
+      two_diff_tail(b.x, c.x, bcx) == 0.0 && two_diff_tail(b.y, c.y, bcy) == 0.0) {
+    const double left = acx * bcy, right = acy * bcx;
+    if (left != right) return left > right ? Sign::positive : Sign::negative;
+    const double differences[4] = {acx, bcx, acy, bcy};
+    if (values_in_range(differences, 4, kOrientMin, kOrientMax)) {
+      double product = 0.0, left_error = 0.0, right_error = 0.0;
+      two_product(acx, bcy, product, left_error);
+      two_product(acy, bcx, product, right_error);
+      return left_error > right_error ? Sign::positive : (left_error < right_error ? Sign::negative : Sign::zero);
+    }
+  }
+  return orient2d_general(a, b, c, detsum);
 }
 
 // ---------------------------------------------------------------------------
@@ -442,22 +467,29 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
   // none of them.
   std::uint64_t tails = 0;    // The rounding errors' bits, together.
   std::uint64_t largest = 0;  // The largest difference's magnitude, as bits.
+  std::uint64_t smallest_less_one = ~std::uint64_t(0);  // The smallest nonzero one's, less one (values_in_range).
   for (int i = 0; i < 6; ++i) {
     tails |= std::bit_cast<std::uint64_t>(two_diff_tail(minuend[i], subtrahend[i], difference[i]));
-    largest = std::max(largest, std::bit_cast<std::uint64_t>(difference[i]) & kMagnitudeBits);
+    const std::uint64_t magnitude = std::bit_cast<std::uint64_t>(difference[i]) & kMagnitudeBits;
+    largest = std::max(largest, magnitude);
+    smallest_less_one = std::min(smallest_less_one, magnitude - 1);
   }
-  if ((tails & kMagnitudeBits) != 0) return false;  // A difference was rounded.
+  // A difference was rounded; or the input was not finite (a NaN tail).
+  if ((tails & kMagnitudeBits) != 0) return false;
   if (largest == 0) {  // Four equal points.
     sign = Sign::zero;
     return true;
   }
-  // The caller checked the coordinates' range, so nothing here is
-  // subnormal, and every difference is below 2^(highest + 1). Scaled by
-  // 2^(top - highest), the differences lie below 2^(top + 1), and they are
-  // all integers exactly when they are multiples of one power of two
-  // spanning at most top bits. The remainders' bits are all zero then (x - x
-  // is +0).
+  // Every difference is below 2^(highest + 1). Scaled by 2^(top - highest),
+  // the differences lie below 2^(top + 1), and they are all integers exactly
+  // when they are multiples of one power of two spanning at most top bits.
+  // The remainders' bits are all zero then (x - x is +0). A nonzero
+  // difference below 2^(highest - 62) spans more than 61 bits with the
+  // largest, so none is left that small, and the scaled differences stay
+  // far above the subnormals: the scalings are exact, whatever the
+  // coordinates' magnitudes (the caller has not checked their range).
   const int highest = static_cast<int>(largest >> 52) - 1023;
+  if (highest < -900 || smallest_less_one < (static_cast<std::uint64_t>(highest - 62 + 1023) << 52) - 1) return false;
   std::int64_t m[6];
   const auto scaled_to_integers = [&](int top) {
     const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + top - highest) << 52);
@@ -491,8 +523,10 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
   return true;
 }
 
-Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
-                       double permanent) {
+// Stages B-D, for what stage L leaves: out of line, so that the lattices'
+// calls do not set up the expansions' stack frame.
+[[gnu::noinline]] Sign incircle_general(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                                        double permanent) {
   const Point2* const points[4] = {&a, &b, &c, &d};
   if (!coordinates_in_range(points, 4, kIncircleMin, kIncircleMax)) {
     return wide_incircle(a, b, c, d);
@@ -504,9 +538,6 @@ Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const 
   const double ady = a.y - d.y;
   const double bdy = b.y - d.y;
   const double cdy = c.y - d.y;
-
-  Sign on_lattice = Sign::zero;
-  if (incircle_on_lattice(a, b, c, d, {adx, ady, bdx, bdy, cdx, cdy}, on_lattice)) return on_lattice;
 
   // B: the determinant of the rounded differences, exactly (at most 96
   // components): sum over the cyclic triples of lift * minor.
@@ -546,6 +577,16 @@ Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const 
   if (det > errbound || -det > errbound) return sign_of(det);
 
   return incircle_exact(a, b, c, d);
+}
+
+// Out of line: inlined into stage A (stage_a.hpp), it kept stage A itself
+// out of the insertion's loop, 10% more instructions in a bulk build.
+[[gnu::noinline]] Sign incircle_adaptive(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                                         double permanent) {
+  const double difference[6] = {a.x - d.x, a.y - d.y, b.x - d.x, b.y - d.y, c.x - d.x, c.y - d.y};
+  Sign on_lattice = Sign::zero;
+  if (incircle_on_lattice(a, b, c, d, difference, on_lattice)) return on_lattice;
+  return incircle_general(a, b, c, d, permanent);
 }
 
 }  // namespace
