@@ -1,8 +1,8 @@
 // Exact orient2d and incircle after Shewchuk, "Adaptive Precision
 // Floating-Point Arithmetic and Fast Robust Geometric Predicates" (1997).
 //
-// Each predicate runs in up to four stages and stops at the first that can
-// prove the sign:
+// Each predicate runs in stages and stops at the first that can prove the
+// sign:
 //
 //  A. The determinant in plain floating point, accepted when its magnitude
 //     exceeds a proven bound on the rounding error. Nearly every call ends
@@ -18,6 +18,10 @@
 //     2^62 steps: the determinant in 64-, 128- or 256-bit integers (see
 //     incircle_on_lattice). For orient2d: the rounded products compared,
 //     and on a tie their rounding errors (see orient2d_adaptive).
+//  M. (incircle, before B) Inexact differences of coordinates that lie on
+//     one power-of-two lattice of at most 2^61 steps, as the coordinates of
+//     a unit square or of UTM metres do: the differences of those integers
+//     in 64 bits, the determinant in 256 (incircle_on_coordinate_lattice).
 //  D. The exact determinant in expansion arithmetic: for orient2d, B plus
 //     the exact products involving the rounding errors of the differences;
 //     for incircle, recomputed from the coordinates themselves.
@@ -447,6 +451,55 @@ Sign sign_of(const Int256& v) {
   return (v.limb[0] | v.limb[1] | v.limb[2] | v.limb[3]) ? Sign::positive : Sign::zero;
 }
 
+// The in-circle determinant of integer differences adx, ady, bdx, bdy,
+// cdx, cdy below 2^62 in magnitude, in 256 bits: lifts and minors below
+// 2^125, each lift times minor below 2^250.
+Sign lattice_incircle(const std::int64_t (&m)[6]) {
+  using Wide128 = __int128;
+  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };
+  const auto minor = [&](int p, int q, int r, int t) { return Wide128(m[p]) * m[q] - Wide128(m[r]) * m[t]; };
+  const auto term = [&](int x, int y, Wide128 minor_value) {
+    const Int256 magnitude = times_wide(static_cast<Unsigned128>(lift(x, y)),
+                                        static_cast<Unsigned128>(minor_value < 0 ? -minor_value : minor_value));
+    return minor_value < 0 ? negated(magnitude) : magnitude;
+  };
+  return sign_of(term(0, 1, minor(2, 5, 4, 3)) + term(2, 3, minor(4, 1, 0, 5)) + term(4, 5, minor(0, 3, 2, 1)));
+}
+
+// Stage M, before B: the coordinates themselves on one power-of-two
+// lattice, all eight multiples of 2^(highest - 60) where 2^highest bounds
+// their magnitudes. Every double is a multiple of its own ulp, so this holds
+// whenever the coordinates' exponents and significant bits span at most 60
+// bits together: points of a unit square, or UTM metres at sub-millimetre
+// precision, whose differences were rounded (stage L could not take them).
+// As integers below 2^61 their differences are exact in 64 bits and below
+// 2^62, and the determinant is lattice_incircle()'s. The caller has checked
+// the coordinates' range, so the scaling is exact. Returns false when the
+// span is wider.
+bool incircle_on_coordinate_lattice(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                                    Sign& sign) {
+  const double coordinate[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
+  std::uint64_t largest = 0;
+  for (const double v : coordinate) largest = std::max(largest, std::bit_cast<std::uint64_t>(v) & kMagnitudeBits);
+  if (largest == 0) {
+    sign = Sign::zero;
+    return true;
+  }
+  const int highest = static_cast<int>(largest >> 52) - 1023;
+  const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 60 - highest) << 52);
+  std::int64_t q[8];
+  std::uint64_t remainders = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double scaled = coordinate[i] * scale;  // Exact: a power of two, in range.
+    q[i] = static_cast<std::int64_t>(scaled);
+    remainders |= std::bit_cast<std::uint64_t>(static_cast<double>(q[i]) - scaled);
+  }
+  if (remainders != 0) return false;
+  const std::int64_t m[6] = {q[0] - q[6], q[1] - q[7], q[2] - q[6], q[3] - q[7], q[4] - q[6], q[5] - q[7]};
+  sign = lattice_incircle(m);
+  return true;
+}
+
 // Stage L, for lattices: when the six differences are exact and are all
 // integers times one power of two 2^k, the determinant is an integer in
 // units of 2^4k. Below 2^30 in those units it is below 2^124 and computed in
@@ -511,15 +564,7 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
     return true;
   }
   if (!scaled_to_integers(61)) return false;  // More than 61 bits apart.
-  const auto lift = [&](int x, int y) { return Wide128(m[x]) * m[x] + Wide128(m[y]) * m[y]; };
-  const auto minor = [&](int p, int q, int r, int t) { return Wide128(m[p]) * m[q] - Wide128(m[r]) * m[t]; };
-  // Lifts and minors below 2^125.
-  const auto term = [&](int x, int y, Wide128 minor_value) {
-    const Int256 magnitude = times_wide(static_cast<Unsigned128>(lift(x, y)),
-                                        static_cast<Unsigned128>(minor_value < 0 ? -minor_value : minor_value));
-    return minor_value < 0 ? negated(magnitude) : magnitude;
-  };
-  sign = sign_of(term(0, 1, minor(2, 5, 4, 3)) + term(2, 3, minor(4, 1, 0, 5)) + term(4, 5, minor(0, 3, 2, 1)));
+  sign = lattice_incircle(m);
   return true;
 }
 
@@ -538,6 +583,9 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
   const double ady = a.y - d.y;
   const double bdy = b.y - d.y;
   const double cdy = c.y - d.y;
+
+  Sign on_lattice = Sign::zero;
+  if (incircle_on_coordinate_lattice(a, b, c, d, on_lattice)) return on_lattice;
 
   // B: the determinant of the rounded differences, exactly (at most 96
   // components): sum over the cyclic triples of lift * minor.
