@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "tin/ids.hpp"
@@ -123,15 +124,24 @@ class SlotEvents {
 
   // At most kMaxTouched distinct slots, each put at its rank: the count of
   // those below it, in comparisons without branches. (An insertion sort's
-  // branch mispredicted at every slot, and was a twentieth of an edit.)
+  // branch mispredicted at every slot, and was a twentieth of an edit.) The
+  // comparisons run over the slots padded to a multiple of eight with a
+  // value above them all, so that they go eight to a few vector
+  // instructions; the values are biased to compare as signed integers,
+  // which is the comparison SSE2 has. (A scalar count was a tenth of an
+  // edit with change lists.)
   static void sort_short(std::vector<TriangleId>& slots) {
-    std::array<std::uint32_t, kMaxTouched> values{};  // Zeroed: GCC cannot see that only the first n are read.
+    constexpr std::uint32_t kBias = 0x80000000u;  // x ^ kBias orders as signed as x does unsigned.
+    alignas(16) std::array<std::int32_t, kMaxTouched> values;
+    values.fill(std::numeric_limits<std::int32_t>::max());  // TriangleId::none() biased: no listed slot.
     const std::size_t n = slots.size();
-    for (std::size_t i = 0; i < n; ++i) values[i] = slots[i].value();
+    for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<std::int32_t>(slots[i].value() ^ kBias);
+    const std::size_t padded = (n + 7) & ~std::size_t(7);
     for (std::size_t i = 0; i < n; ++i) {
-      std::size_t rank = 0;
-      for (std::size_t j = 0; j < n; ++j) rank += values[j] < values[i];
-      slots[rank] = TriangleId(values[i]);
+      const std::int32_t value = values[i];
+      std::int32_t rank = 0;
+      for (std::size_t j = 0; j < padded; ++j) rank += values[j] < value;
+      slots[static_cast<std::size_t>(rank)] = TriangleId(static_cast<std::uint32_t>(value) ^ kBias);
     }
   }
 
