@@ -451,6 +451,26 @@ Sign sign_of(const Int256& v) {
   return (v.limb[0] | v.limb[1] | v.limb[2] | v.limb[3]) ? Sign::positive : Sign::zero;
 }
 
+// Values below 2^(highest + 1) in magnitude, scaled by 2^(top - highest)
+// into `integers`: true when every one is an integer, that is when they are
+// all multiples of one power of two spanning at most top bits. The caller
+// keeps the scaling exact (nothing scaled into the subnormals). The
+// remainders' bits are all zero then (x - x is +0).
+template <int Count>
+bool scaled_to_integers(const double (&values)[Count], int highest, int top, std::int64_t (&integers)[Count]) {
+  const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + top - highest) << 52);
+  std::uint64_t remainders = 0;
+  for (int i = 0; i < Count; ++i) {
+    const double scaled = values[i] * scale;  // Exact: a power of two.
+    integers[i] = static_cast<std::int64_t>(scaled);
+    remainders |= std::bit_cast<std::uint64_t>(static_cast<double>(integers[i]) - scaled);
+  }
+  return remainders == 0;
+}
+
+// The exponent of a normal magnitude given as bits: 2^e <= m < 2^(e + 1).
+int exponent_of(std::uint64_t magnitude) { return static_cast<int>(magnitude >> 52) - 1023; }
+
 // The in-circle determinant of integer differences adx, ady, bdx, bdy,
 // cdx, cdy below 2^62 in magnitude, in 256 bits: lifts and minors below
 // 2^125, each lift times minor below 2^250.
@@ -485,16 +505,8 @@ bool incircle_on_coordinate_lattice(const Point2& a, const Point2& b, const Poin
     sign = Sign::zero;
     return true;
   }
-  const int highest = static_cast<int>(largest >> 52) - 1023;
-  const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 60 - highest) << 52);
   std::int64_t q[8];
-  std::uint64_t remainders = 0;
-  for (int i = 0; i < 8; ++i) {
-    const double scaled = coordinate[i] * scale;  // Exact: a power of two, in range.
-    q[i] = static_cast<std::int64_t>(scaled);
-    remainders |= std::bit_cast<std::uint64_t>(static_cast<double>(q[i]) - scaled);
-  }
-  if (remainders != 0) return false;
+  if (!scaled_to_integers(coordinate, exponent_of(largest), 60, q)) return false;
   const std::int64_t m[6] = {q[0] - q[6], q[1] - q[7], q[2] - q[6], q[3] - q[7], q[4] - q[6], q[5] - q[7]};
   sign = lattice_incircle(m);
   return true;
@@ -533,29 +545,17 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
     sign = Sign::zero;
     return true;
   }
-  // Every difference is below 2^(highest + 1). Scaled by 2^(top - highest),
-  // the differences lie below 2^(top + 1), and they are all integers exactly
-  // when they are multiples of one power of two spanning at most top bits.
-  // The remainders' bits are all zero then (x - x is +0). A nonzero
-  // difference below 2^(highest - 62) spans more than 61 bits with the
-  // largest, so none is left that small, and the scaled differences stay
-  // far above the subnormals: the scalings are exact, whatever the
-  // coordinates' magnitudes (the caller has not checked their range).
-  const int highest = static_cast<int>(largest >> 52) - 1023;
+  // Every difference is below 2^(highest + 1), and scaled_to_integers()
+  // finds the lattice. A nonzero difference below 2^(highest - 62) spans
+  // more than 61 bits with the largest, so none is left that small, and the
+  // scaled differences stay far above the subnormals: the scalings are
+  // exact, whatever the coordinates' magnitudes (the caller has not checked
+  // their range).
+  const int highest = exponent_of(largest);
   if (highest < -900 || smallest_less_one < (static_cast<std::uint64_t>(highest - 62 + 1023) << 52) - 1) return false;
   std::int64_t m[6];
-  const auto scaled_to_integers = [&](int top) {
-    const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + top - highest) << 52);
-    std::uint64_t remainders = 0;
-    for (int i = 0; i < 6; ++i) {
-      const double scaled = difference[i] * scale;  // Exact: a power of two.
-      m[i] = static_cast<std::int64_t>(scaled);
-      remainders |= std::bit_cast<std::uint64_t>(static_cast<double>(m[i]) - scaled);
-    }
-    return remainders == 0;
-  };
   using Wide128 = __int128;
-  if (scaled_to_integers(29)) {  // Lifts and minors below 2^61, in 64 bits; each term below 2^122.
+  if (scaled_to_integers(difference, highest, 29, m)) {  // Lifts and minors below 2^61, in 64 bits; each term below 2^122.
     const auto lift = [&](int x, int y) { return m[x] * m[x] + m[y] * m[y]; };
     const auto minor = [&](int p, int q, int r, int t) { return m[p] * m[q] - m[r] * m[t]; };
     const Wide128 det = Wide128(lift(0, 1)) * minor(2, 5, 4, 3) + Wide128(lift(2, 3)) * minor(4, 1, 0, 5) +
@@ -563,7 +563,7 @@ bool incircle_on_lattice(const Point2& a, const Point2& b, const Point2& c, cons
     sign = det > 0 ? Sign::positive : (det < 0 ? Sign::negative : Sign::zero);
     return true;
   }
-  if (!scaled_to_integers(61)) return false;  // More than 61 bits apart.
+  if (!scaled_to_integers(difference, highest, 61, m)) return false;  // More than 61 bits apart.
   sign = lattice_incircle(m);
   return true;
 }
