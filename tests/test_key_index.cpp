@@ -160,7 +160,7 @@ TEST(KeyIndex, ErasesInsideRunsOfCollidingKeys) {
 std::pair<std::string, std::string> keys_with_the_same_tag(const std::function<std::string(std::size_t)>& key_of_number) {
   std::vector<std::pair<std::uint32_t, std::size_t>> tagged;
   for (std::size_t n = 0; n < (1 << 18); ++n)
-    tagged.push_back({static_cast<std::uint32_t>(std::hash<std::string_view>{}(key_of_number(n)) & 0x7FFFFFFFu), n});
+    tagged.push_back({KeyIndex::tag_of(key_of_number(n)) & 0x7FFFFFFFu, n});
   std::sort(tagged.begin(), tagged.end());
   std::size_t pair = 0;
   while (pair + 1 < tagged.size() && tagged[pair].first != tagged[pair + 1].first) ++pair;

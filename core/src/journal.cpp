@@ -12,7 +12,7 @@ void Journal::begin_version() {
 void Journal::drop_redo_line() {
   const std::size_t kept = static_cast<std::size_t>(current_ - oldest_);
   entries_.resize(versions_[kept].begin - dropped_entries_);
-  versions_.resize(kept);
+  versions_.truncate(kept);
   open_begin_ = end_index();
   redo_line_pending_ = false;
 }
@@ -33,11 +33,16 @@ void Journal::end_version(bool changed) {
   versions_.push_back({open_begin_, end_index()});
   ++current_;
   while (versions_.size() > max_versions_) {
-    const Range oldest = versions_.front();
     versions_.pop_front();
-    entries_.erase(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(oldest.end - oldest.begin));
-    dropped_entries_ += oldest.end - oldest.begin;
     ++oldest_;
+  }
+  // The entries before the oldest kept version's are dropped a block at a
+  // time: the deque's erase at the front, called for every version, was
+  // half of the journal's own work in an edit.
+  const std::size_t unreachable = versions_.front().begin - dropped_entries_;
+  if (unreachable >= kDropBlock) {
+    entries_.erase(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(unreachable));
+    dropped_entries_ += unreachable;
   }
 }
 

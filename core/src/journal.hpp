@@ -14,6 +14,7 @@
 #include <deque>
 
 #include "tin/change.hpp"
+#include "tin/ring_buffer.hpp"
 
 namespace tin {
 
@@ -66,8 +67,11 @@ class Journal {
   std::uint64_t oldest_ = 0;
   std::uint64_t current_ = 0;
   std::deque<JournalEntry> entries_;
-  std::size_t dropped_entries_ = 0;  // Entries dropped from the front: the offset of absolute indices.
-  std::deque<Range> versions_;       // versions_[k] leads from oldest_ + k to oldest_ + k + 1.
+  // Entries dropped from the front: the offset of absolute indices. Those
+  // of versions no longer kept stay until there are kDropBlock of them.
+  std::size_t dropped_entries_ = 0;
+  static constexpr std::size_t kDropBlock = 4096;
+  RingBuffer<Range> versions_;  // versions_[k] leads from oldest_ + k to oldest_ + k + 1.
   std::size_t open_begin_ = 0;
 };
 

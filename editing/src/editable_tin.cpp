@@ -1,7 +1,7 @@
 #include "tin_editing/editable_tin.hpp"
 
 #include <cassert>
-#include <iterator>
+#include <utility>
 
 namespace tin::editing {
 
@@ -153,10 +153,15 @@ void EditableTin::close_version() {
     return;
   }
   // An edit after an undo drops the versions after the current one (the
-  // core has dropped its own at the edit's first change).
-  versions_.resize(current_ - first_version_ + 1);
-  changes_.resize(versions_.back().changes_end - changes_dropped_);
-  changes_.insert(changes_.end(), std::make_move_iterator(pending_.begin()), std::make_move_iterator(pending_.end()));
+  // core has dropped its own at the edit's first change). Otherwise the
+  // changes end where the current version's do.
+  const std::size_t kept = static_cast<std::size_t>(current_ - first_version_ + 1);
+  if (versions_.size() != kept) {
+    versions_.truncate(kept);
+    changes_.truncate(versions_.back().changes_end - changes_dropped_);
+  }
+  assert(changes_dropped_ + changes_.size() == versions_.back().changes_end);
+  for (KeyChange& change : pending_) changes_.push_back(std::move(change));
   versions_.push_back({tin_.version(), changes_dropped_ + changes_.size()});
   ++current_;
   // The core keeps Options::max_versions versions; keep what it can reach.
@@ -291,24 +296,21 @@ bool EditableTin::restore(std::uint64_t version) {
   assert(ok);
   (void)ok;
   notify();
-  // Version k's changes, k past the first kept: from the end of k - 1's to the end of its own.
+  // Version k's changes, k past the first kept: from the end of k - 1's to
+  // the end of its own, as indices into changes_.
   auto changes_of = [&](std::uint64_t k) {
     const std::size_t at = k - first_version_;
-    return std::pair(changes_.begin() + (versions_[at - 1].changes_end - changes_dropped_),
-                     changes_.begin() + (versions_[at].changes_end - changes_dropped_));
+    return std::pair(versions_[at - 1].changes_end - changes_dropped_, versions_[at].changes_end - changes_dropped_);
   };
   while (current_ > version) {
     const auto [begin, end] = changes_of(current_);
-    for (auto it = end; it != begin;) {
-      --it;
-      set_key(it->key, it->before);
-    }
+    for (std::size_t i = end; i-- > begin;) set_key(changes_[i].key, changes_[i].before);
     --current_;
   }
   while (current_ < version) {
     ++current_;
     const auto [begin, end] = changes_of(current_);
-    for (auto it = begin; it != end; ++it) set_key(it->key, it->after);
+    for (std::size_t i = begin; i < end; ++i) set_key(changes_[i].key, changes_[i].after);
   }
   return true;
 }

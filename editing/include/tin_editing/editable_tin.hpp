@@ -16,7 +16,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <optional>
 #include <string_view>
@@ -24,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "tin/ring_buffer.hpp"
 #include "tin/triangulation.hpp"
 #include "tin_editing/key_index.hpp"
 #include "tin_editing/point_key.hpp"
@@ -222,12 +222,12 @@ class EditableTin {
   // versions_[k] is editor version first_version_ + k; the changes of
   // versions_[0] are never replayed (it is where the kept history starts).
   // Versions the core's journal no longer reaches are dropped from the front.
-  std::deque<Version> versions_;
+  RingBuffer<Version> versions_;
   // The key changes of versions_ after the first, one after the other, so
   // that an edit allocates nothing for its own (a vector a version did,
   // and freed one when the oldest was dropped); changes_dropped_ of them
   // have gone with versions dropped from the front.
-  std::deque<KeyChange> changes_;
+  RingBuffer<KeyChange> changes_;
   std::uint64_t changes_dropped_ = 0;
   std::vector<KeyChange> pending_;  // The key changes of the edit (or batch) under way.
   std::uint64_t first_version_ = 0;

@@ -146,7 +146,27 @@ class KeyIndex {
     slots_[hole] = Slot{};
   }
 
+  // A key's tag: 2^31 + 31 bits of its hash, whose low bits are its home
+  // slot. A short key's word is hashed by a 64-bit mixer (MurmurHash3's
+  // finalizer, a bijection), a dozen instructions where the library's byte
+  // hash took some sixty; a longer key by the library's hash.
+  static std::uint32_t tag_of(std::string_view key) { return tag_of(key, short_key_of(key)); }
+
  private:
+  static std::uint32_t tag_of(std::string_view key, std::uint64_t short_key) {
+    std::uint64_t hash = short_key;
+    if (hash != 0) {
+      hash ^= hash >> 33;
+      hash *= 0xff51afd7ed558ccdull;
+      hash ^= hash >> 33;
+      hash *= 0xc4ceb9fe1a85ec53ull;
+      hash ^= hash >> 33;
+    } else {
+      hash = std::hash<std::string_view>{}(key);
+    }
+    return static_cast<std::uint32_t>(hash & 0x7FFFFFFFu) | 0x80000000u;
+  }
+
   struct Slot {
     std::uint32_t tag = 0;        // 2^31 + the key's hash's low 31 bits; 0: empty.
     std::uint32_t reference = 0;  // A vertex handle, or kSpelled | an index into spelled_.
@@ -174,10 +194,6 @@ class KeyIndex {
     return word;
   }
 
-  static std::uint32_t tag_of(std::string_view key) {
-    return static_cast<std::uint32_t>(std::hash<std::string_view>{}(key) & 0x7FFFFFFFu) | 0x80000000u;
-  }
-
   // The slot holding `key`, or the empty one where it would go. The home
   // slot is the tag's low bits (a table holds fewer than 2^31 slots).
   template <class KeyOf>
@@ -195,7 +211,8 @@ class KeyIndex {
   }
   template <class KeyOf>
   std::size_t probe(std::string_view key, const KeyOf& key_of) const {
-    return probe(key, tag_of(key), short_key_of(key), key_of);
+    const std::uint64_t short_key = short_key_of(key);
+    return probe(key, tag_of(key, short_key), short_key, key_of);
   }
 
   // The slot of `key`, made (tagged, counted, its reference for the caller
