@@ -27,6 +27,8 @@ class Journal {
   explicit Journal(std::size_t max_versions) : max_versions_(max_versions) {}
 
   bool enabled() const { return max_versions_ > 0; }
+  // A version is open and record() keeps what it is given.
+  bool recording() const { return recording_; }
   std::uint64_t current() const { return current_; }
   std::uint64_t oldest() const { return oldest_; }
   std::uint64_t newest() const { return oldest_ + versions_.size(); }

@@ -376,6 +376,7 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
   // point only against a finite circle (where it is always outside), so at
   // most one frame vertex.
   const bool by_ears = options_.removal == RemovalMethod::automatic;
+  scratch.leaf_plans = nullptr;  // A tree's leaf sets its plans.
   if (by_ears && gamma.size() == 4 && frames == 0) {
     star_delaunay_of_quad();
     ++stats_.ear_removals;

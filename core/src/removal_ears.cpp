@@ -49,16 +49,9 @@ void Triangulation::star_delaunay_of_quad() {
   const std::vector<VertexId>& gamma = scratch.gamma;
   assert(gamma.size() == 4);
   const FramePredicates predicates(points_);
-  scratch.cells.clear();
-  // Diagonal 0-2: (0, 1, 2) and (2, 3, 0); diagonal 1-3: (1, 2, 3) and (3, 0, 1).
-  // Across the edge opposite corner i of the first cell lies the second.
-  if (splits_at_first(predicates, gamma[0], gamma[1], gamma[2], gamma[3])) {
-    scratch.cells.push_back({{0, 1, 2}, {-1, 1, -1}});
-    scratch.cells.push_back({{2, 3, 0}, {-1, 0, -1}});
-  } else {
-    scratch.cells.push_back({{1, 2, 3}, {-1, 1, -1}});
-    scratch.cells.push_back({{3, 0, 1}, {-1, 0, -1}});
-  }
+  const int diagonal = splits_at_first(predicates, gamma[0], gamma[1], gamma[2], gamma[3]) ? 0 : 1;
+  scratch.cells.assign(kQuadCells[diagonal].begin(), kQuadCells[diagonal].end());
+  scratch.leaf_plans = RemovalScratch::quad_plans(diagonal);
 }
 
 // D_Gamma by cutting ears. An ear (a, b, c) of the remaining polygon, convex

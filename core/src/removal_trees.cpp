@@ -23,6 +23,12 @@
 // ruled out or not), so a leaf left with one triangulation has D_Gamma. A
 // leaf left with none is a sign pattern no point set gives; it is kept as a
 // leaf that sends the removal to the ears, as is a set no test splits.
+//
+// Each leaf carries UnSwap's plans too, one for every place of p in its
+// triangulation (plan_unswaps): which swaps in which order, and which slot
+// each cell takes when they are made in place. They depend on the leaf and
+// on where p lies only, so a removal looks them up instead of walking the
+// order (a tenth of a removal).
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -58,6 +64,9 @@ using Leaf = std::array<LeafCell, kMaxTreeDegree - 2>;  // k - 2 of them used.
 struct StarTree {
   std::vector<TreeNode> nodes;  // The root first.
   std::vector<Leaf> leaves;     // By triangulation index.
+  // UnSwap's plans, 6 (k - 2) a leaf (RemovalScratch::plan_index), by
+  // triangulation index.
+  std::vector<RemovalScratch::PlannedUnswap> plans;
 };
 
 // Every triangle of positions i < j < l of a k-gon (k <= 8), as a bit:
@@ -89,13 +98,53 @@ void triangulations_between(int first, int last, std::vector<std::vector<std::ar
   }
 }
 
+// UnSwap's order and the in-place rewrite's bookkeeping for every root in
+// one D_Gamma of k positions, appended to `plans` (6 (k - 2) of them, by
+// RemovalScratch::plan_index), by the same functions that work them out for
+// any other D_Gamma (removal_unswap.cpp), so that both ways agree.
+void plan_unswaps(std::size_t k, const std::vector<RemovalScratch::Cell>& cells,
+                  std::vector<RemovalScratch::PlannedUnswap>& plans) {
+  using Scratch = RemovalScratch;
+  const std::size_t cell_count = k - 2;
+  assert(cells.size() == cell_count && k <= static_cast<std::size_t>(kMaxTreeDegree));
+  const std::size_t first = plans.size();
+  plans.resize(first + 6 * cell_count, Scratch::PlannedUnswap{});
+  std::vector<Scratch::Task> stack(2 * cell_count + 4);
+  std::vector<Scratch::Swap> swaps(cell_count);
+  std::vector<int> live(k), slot_from(cell_count), released(4), rotation(cell_count), owner(k);
+  auto narrow = [](int value) {
+    assert(value >= -128 && value < 128);
+    return static_cast<std::int8_t>(value);
+  };
+  for (std::size_t c = 0; c < cell_count; ++c)
+    for (int i = 0; i < 3; ++i)
+      for (const bool on_edge : {false, true}) {
+        if (on_edge && cells[c].across[i] < 0) continue;  // An edge of Gamma: p is never on one.
+        const Scratch::UnswapRoot root{static_cast<int>(c), i, on_edge};
+        Scratch::Merge merge;
+        const std::size_t count = Scratch::order_unswaps(cells.data(), root, stack.data(), swaps.data(), merge);
+        Scratch::place_in_place(cells.data(), k, swaps.data(), count, merge, live.data(), slot_from.data(),
+                                released.data(), rotation.data(), owner.data());
+        Scratch::PlannedUnswap& plan = plans[first + Scratch::plan_index(root, cell_count)];
+        plan.swap_count = narrow(static_cast<int>(count));
+        for (std::size_t s = 0; s < count; ++s)
+          plan.swaps[s] = {narrow(swaps[s].cell), narrow(swaps[s].x), narrow(swaps[s].y), narrow(swaps[s].z)};
+        plan.merge = {narrow(merge.on_edge), narrow(merge.cell), narrow(merge.other_cell), narrow(merge.a),
+                      narrow(merge.b),       narrow(merge.c),    narrow(merge.d)};
+        for (std::size_t d = 0; d < cell_count; ++d)
+          plan.slot_from[d] = narrow(slot_from[d]), plan.rotation[d] = narrow(rotation[d]);
+        for (int r = 0; r < (merge.on_edge ? 4 : 3); ++r) plan.released[r] = narrow(released[r]);
+        for (std::size_t position = 0; position < k; ++position) plan.owner[position] = narrow(owner[position]);
+      }
+}
+
 // Catalan(6): the triangulations of an octagon.
 constexpr std::size_t kMaxTriangulations = 132;
 using Candidates = std::bitset<kMaxTriangulations>;
 
 class TreeBuilder {
  public:
-  explicit TreeBuilder(int k) {
+  explicit TreeBuilder(int k) : k_(k) {
     triangulations_between(0, k - 1, triangulations_);
     assert(triangulations_.size() <= kMaxTriangulations);
     std::vector<std::uint64_t> triangles;  // Each triangulation's, as bits.
@@ -128,6 +177,13 @@ class TreeBuilder {
     const std::int16_t root = grow(all, tree);
     assert(root == 0);
     (void)root;
+    const std::size_t cell_count = static_cast<std::size_t>(k_ - 2);
+    std::vector<RemovalScratch::Cell> cells(cell_count);
+    for (const Leaf& leaf : tree.leaves) {
+      for (std::size_t c = 0; c < cell_count; ++c)
+        for (int i = 0; i < 3; ++i) cells[c].corner[i] = leaf[c].corner[i], cells[c].across[i] = leaf[c].across[i];
+      plan_unswaps(static_cast<std::size_t>(k_), cells, tree.plans);
+    }
     return tree;
   }
 
@@ -190,6 +246,7 @@ class TreeBuilder {
     return cells;
   }
 
+  int k_;
   std::vector<std::vector<std::array<int, 3>>> triangulations_;
   std::vector<Test> tests_;
 };
@@ -207,27 +264,38 @@ const StarTree& star_tree(int k) {
 
 }  // namespace
 
+const RemovalScratch::PlannedUnswap* RemovalScratch::quad_plans(int diagonal) {
+  static const std::array<std::vector<PlannedUnswap>, 2> plans = [] {
+    std::array<std::vector<PlannedUnswap>, 2> planned;
+    for (int d = 0; d < 2; ++d)
+      plan_unswaps(4, std::vector<Cell>(kQuadCells[d].begin(), kQuadCells[d].end()), planned[d]);
+    return planned;
+  }();
+  return plans[diagonal].data();
+}
+
 bool Triangulation::star_delaunay_by_tree() {
   RemovalScratch& scratch = *removal_scratch_;
   const std::vector<VertexId>& gamma = scratch.gamma;
   const int k = static_cast<int>(gamma.size());
   assert(k >= 5 && k <= kMaxTreeDegree);
-  std::array<Point2, kMaxTreeDegree> at;
+  std::array<const Point2*, kMaxTreeDegree> at;  // Not copies: a copy zeroed its array first.
   for (int i = 0; i < k; ++i) {
     assert(!is_frame(gamma[i]));
-    at[i] = points_[gamma[i].value()];
+    at[i] = &points_[gamma[i].value()];
   }
   const StarTree& tree = star_tree(k);
   std::int16_t next = 0;
   do {
     const TreeNode& node = tree.nodes[next];
-    const Point2 &w = at[node.quad[0]], &x = at[node.quad[1]], &y = at[node.quad[2]], &z = at[node.quad[3]];
+    const Point2 &w = *at[node.quad[0]], &x = *at[node.quad[1]], &y = *at[node.quad[2]], &z = *at[node.quad[3]];
     Sign sign = detail::incircle_filtered(w, x, y, z);
     if (sign == Sign::zero) sign = in_circle_tie(w, x, y, z);
     next = sign == Sign::positive ? node.positive : node.negative;
   } while (next >= 0);
   if (next == kUndecided) return false;
   const Leaf& leaf = tree.leaves[~next];
+  scratch.leaf_plans = &tree.plans[static_cast<std::size_t>(~next) * 6 * static_cast<std::size_t>(k - 2)];
   scratch.cells.resize(k - 2);
   for (int c = 0; c < k - 2; ++c) {
     RemovalScratch::Cell& cell = scratch.cells[c];

@@ -6,8 +6,12 @@
 // p merge into one (four into two when p lies on an edge of D_Gamma, the
 // inverse of an edge split).
 //
-// plan_unswap() finds that order once. unswap_star() then performs it flip by
-// flip, which the history DAG needs (every swap becomes DAG nodes).
+// plan_unswap() finds that order once (order_unswaps()); for a D_Gamma that a
+// decision tree or a quadrilateral's one test chose, the order and the
+// direct rewrite's bookkeeping (place_in_place()) were worked out for every
+// place of p when the tree was built (removal_trees.cpp), and are looked up.
+// unswap_star() then performs it flip by flip, which the history DAG needs
+// (every swap becomes DAG nodes).
 // rewrite_star() writes its outcome directly: each cell of D_Gamma once into
 // the slot the flips would have left it in, each outer neighbour relinked
 // once, the same journal entries (undo replays them as flips) and the same
@@ -65,19 +69,52 @@ void Triangulation::plan_unswap(VertexId p) {
     where = next;
   }
 
-  // UnSwap(x, z): the D_Gamma triangle right of x->z is (z, x, y); undo its
-  // subtree (edges y->z, then x->y), then swap the edge p-y of the star
-  // triangles (p, x, y), (p, y, z) back to x-z. Iterative post-order.
+  // UnSwap's root, named as insertion names the triangle or edge it split.
+  RemovalScratch::UnswapRoot root;
+  if (edge < 0) {
+    // Named from its smallest corner, as insertion names it.
+    int first = 0;
+    for (int i = 1; i < 3; ++i)
+      if (corner(where, i) < corner(where, first)) first = i;
+    root = {where, first, false};
+  } else {
+    // p on the D_Gamma edge between (c, a, b) and (d, b, a), named as split_edge names it.
+    int t = where, i = edge;
+    if (corner(t, i + 2) < corner(t, i + 1)) {
+      const int other = cells[t].across[i];
+      i = index_across(other, t);
+      t = other;
+    }
+    root = {t, i, true};
+  }
+
+  if (scratch.leaf_plans) {
+    // A tree's leaf: the order and the in-place bookkeeping were worked out
+    // for every root when the tree was built.
+    scratch.plan = &scratch.leaf_plans[RemovalScratch::plan_index(root, cells.size())];
+    const auto& m = scratch.plan->merge;
+    scratch.merge = {m[0] != 0, m[1], m[2], m[3], m[4], m[5], m[6]};
+    return;
+  }
   // The stack holds each cell at most twice (waiting, then expanded), and
   // each cell but the root makes at most one swap: both are sized once and
   // written by index.
-  using Task = RemovalScratch::Task;
-  auto& tasks = scratch.tasks;
-  tasks.resize(2 * cells.size() + 4);
-  Task* const stack = tasks.data();
-  int top = 0;
+  scratch.plan = nullptr;
   auto& swaps = scratch.swaps;
+  scratch.tasks.resize(2 * cells.size() + 4);
   swaps.resize(cells.size());
+  swaps.resize(RemovalScratch::order_unswaps(cells.data(), root, scratch.tasks.data(), swaps.data(), scratch.merge));
+}
+
+std::size_t RemovalScratch::order_unswaps(const Cell* cells, UnswapRoot root, Task* stack, Swap* swaps, Merge& merge) {
+  auto index_across = [&](int cell, int from) {  // The edge of `cell` shared with `from`.
+    const auto& across = cells[cell].across;
+    return across[0] == from ? 0 : (across[1] == from ? 1 : 2);
+  };
+  // UnSwap(x, z): the D_Gamma triangle right of x->z is (z, x, y); undo its
+  // subtree (edges y->z, then x->y), then swap the edge p-y of the star
+  // triangles (p, x, y), (p, y, z) back to x-z. Iterative post-order.
+  int top = 0;
   std::size_t swap_count = 0;
   auto push_subtree = [&](int parent, int i) {
     const int u = cells[parent].across[i];
@@ -100,14 +137,10 @@ void Triangulation::plan_unswap(VertexId p) {
     }
   };
 
-  RemovalScratch::Merge& merge = scratch.merge;
-  if (edge < 0) {
-    // Named from its smallest corner, as insertion names it: insertion did
-    // SwapTest(ab), (bc), (ca); undo in reverse: ca, bc, ab.
-    int first = 0;
-    for (int i = 1; i < 3; ++i)
-      if (corner(where, i) < corner(where, first)) first = i;
-    const int a = first, b = (first + 1) % 3, c = (first + 2) % 3;
+  if (!root.on_edge) {
+    // Insertion did SwapTest(ab), (bc), (ca); undo in reverse: ca, bc, ab.
+    const int where = root.cell;
+    const int a = root.corner, b = (a + 1) % 3, c = (a + 2) % 3;
     push_subtree(where, c);  // Edge ab, opposite c: undone last.
     push_subtree(where, a);  // Edge bc, opposite a.
     push_subtree(where, b);  // Edge ca, opposite b: undone first.
@@ -115,13 +148,8 @@ void Triangulation::plan_unswap(VertexId p) {
     const auto& corners = cells[where].corner;
     merge = {false, where, -1, corners[a], corners[b], corners[c], -1};
   } else {
-    // p on the D_Gamma edge between (c, a, b) and (d, b, a), named as split_edge names it.
-    int t = where, i = edge;
-    if (corner(t, i + 2) < corner(t, i + 1)) {
-      const int other = cells[t].across[i];
-      i = index_across(other, t);
-      t = other;
-    }
+    // p on the edge a-b between t = (c, a, b) and u = (d, b, a).
+    const int t = root.cell, i = root.corner;
     const int u = cells[t].across[i];
     const int j = index_across(u, t);
     // Insertion tested ad, db, bc, ca in that order; undo ca, bc, db, ad.
@@ -133,13 +161,51 @@ void Triangulation::plan_unswap(VertexId p) {
     merge = {true, t, u, cells[t].corner[(i + 1) % 3], cells[t].corner[(i + 2) % 3], cells[t].corner[i],
              cells[u].corner[j]};
   }
-  swaps.resize(swap_count);
+  return swap_count;
+}
+
+void RemovalScratch::place_in_place(const Cell* cells, std::size_t k, const Swap* swaps, std::size_t swap_count,
+                                    const Merge& merge, int* live, int* slot_from, int* released, int* rotation,
+                                    int* owner) {
+  auto rotation_of = [&](int cell, int position) {
+    const auto& c = cells[cell].corner;
+    return c[0] == position ? 0 : (c[1] == position ? 1 : 2);
+  };
+  for (std::size_t i = 0; i < k; ++i) live[i] = static_cast<int>(i), owner[i] = -1;
+  for (std::size_t s = 0; s < swap_count; ++s) {
+    // flip_edge(pxy) in place makes (x, y, z) in pxy's slot, (x, z, p) in
+    // pyz's, and points x, y and z at the first; x and z lie on the edge
+    // shared with the parent cell, whose own swap or merge comes later and
+    // points them at the parent, so only y's is the last word.
+    const Swap& swap = swaps[s];
+    slot_from[swap.cell] = live[swap.x];
+    rotation[swap.cell] = rotation_of(swap.cell, swap.x);
+    live[swap.x] = live[swap.y];
+    owner[swap.y] = swap.cell;
+  }
+  if (!merge.on_edge) {
+    // merge_triangle: (a, b, c) from (p, a, b), (p, b, c), (p, c, a).
+    slot_from[merge.cell] = ~0;
+    rotation[merge.cell] = rotation_of(merge.cell, merge.a);
+    released[0] = live[merge.a], released[1] = live[merge.b], released[2] = live[merge.c];
+    owner[merge.a] = owner[merge.b] = owner[merge.c] = merge.cell;
+  } else {
+    // merge_edge: (c, a, b) and (d, b, a) from (p, a, d), (p, d, b), (p, b, c), (p, c, a).
+    slot_from[merge.cell] = ~0;
+    slot_from[merge.other_cell] = ~1;
+    rotation[merge.cell] = rotation_of(merge.cell, merge.c);
+    rotation[merge.other_cell] = rotation_of(merge.other_cell, merge.d);
+    released[0] = live[merge.a], released[1] = live[merge.d], released[2] = live[merge.b], released[3] = live[merge.c];
+    owner[merge.c] = owner[merge.a] = owner[merge.b] = merge.cell;
+    owner[merge.d] = merge.other_cell;
+  }
 }
 
 void Triangulation::unswap_star(VertexId p) {
   RemovalScratch& scratch = *removal_scratch_;
-  for (const RemovalScratch::Swap& swap : scratch.swaps) {
+  for (std::size_t s = 0; s < scratch.swap_count(); ++s) {
     // Star triangles (p, x, y) and (p, y, z) become (x, y, z) and (p, x, z).
+    const RemovalScratch::Swap swap = scratch.swap(s);
     const TriangleId pxy = scratch.fan[swap.x];
     const int k = index_of_vertex(pxy, p);
     scratch.fan[swap.x] = flip_edge(pxy, (k + 1) % 3)[1];  // Flip the edge p-y, opposite x.
@@ -189,93 +255,138 @@ void Triangulation::rewrite_star(VertexId p) {
     outer_index[i] = scratch.outer[i].is_none() ? -1 : index_of_neighbour(scratch.outer[i], scratch.fan[i]);
 
   // The triangles that die: every star triangle. Their records are read no
-  // more (gather_star kept what is needed), so they are marked dead first and
-  // the cells then overwrite those that are reused.
+  // more (gather_star kept what is needed); the slots given back are marked
+  // dead, and the cells overwrite the others.
   if (options_.record_changes)
     for (int i = 0; i < k; ++i)
       if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) slot_events_->killed(scratch.fan[i]);
-  for (int i = 0; i < k; ++i) triangles_[scratch.fan[i].value()].vertices[0] = VertexId::none();
 
-  // Slots and rotations, swap by swap. rotation[c] is the corner of cell c
-  // that the written triangle starts with (the flip's w, or the merge's).
-  auto& live_fan = scratch.live_fan;
-  live_fan.assign(scratch.fan.begin(), scratch.fan.end());
   auto& slot_of_cell = scratch.slot_of_cell;
   slot_of_cell.assign(cells.size(), TriangleId::none());
-  auto& rotation = scratch.rotation;
-  rotation.resize(cells.size());
-  auto rotation_of = [&](int cell, int position) {
-    const auto& c = cells[cell].corner;
-    return c[0] == position ? 0 : (c[1] == position ? 1 : 2);
-  };
-  const bool flips_in_place = rewrites_in_place();
-  for (const RemovalScratch::Swap& swap : scratch.swaps) {
-    // flip_edge(pxy) makes (x, y, z) then (x, z, p): in place, in the slots
-    // of pxy and pyz; else off the free list, releasing pxy and pyz.
-    TriangleId cell_slot = live_fan[swap.x], star_slot = live_fan[swap.y];
-    if (!flips_in_place) {
-      cell_slot = take_slot(), star_slot = take_slot();
-      free_triangles_.push_back(live_fan[swap.x]);
-      free_triangles_.push_back(live_fan[swap.y]);
-    }
-    slot_of_cell[swap.cell] = cell_slot;
-    rotation[swap.cell] = rotation_of(swap.cell, swap.x);
-    live_fan[swap.x] = star_slot;
-    journal_->record({Change::Kind::flip, {gamma[swap.y], p, gamma[swap.x], gamma[swap.z]}});
-    // flip_edge() points x, y and z at the cell; x and z lie on the edge
-    // shared with the parent cell, whose own swap or merge comes later and
-    // points them at the parent, so only y's is the last word.
-    own(swap.y, cell_slot);
-  }
-  stats_.deletion_swaps += scratch.swaps.size();
   const RemovalScratch::Merge& merge = scratch.merge;
-  if (!merge.on_edge) {
-    // merge_triangle: (a, b, c) from (p, a, b), (p, b, c), (p, c, a).
-    const TriangleId merged = take_slot();
-    slot_of_cell[merge.cell] = merged;
-    rotation[merge.cell] = rotation_of(merge.cell, merge.a);
-    free_triangles_.insert(free_triangles_.end(), {live_fan[merge.a], live_fan[merge.b], live_fan[merge.c]});
-    journal_->record({Change::Kind::merge_triangle, {p, gamma[merge.a], gamma[merge.b], gamma[merge.c]}});
-    for (int position : {merge.a, merge.b, merge.c}) own(position, merged);
-    last_triangle_ = merged;
-  } else {
-    // merge_edge: (c, a, b) and (d, b, a) from (p, a, d), (p, d, b), (p, b, c), (p, c, a).
-    const TriangleId upper = take_slot(), lower = take_slot();
-    slot_of_cell[merge.cell] = upper;
-    slot_of_cell[merge.other_cell] = lower;
-    rotation[merge.cell] = rotation_of(merge.cell, merge.c);
-    rotation[merge.other_cell] = rotation_of(merge.other_cell, merge.d);
-    free_triangles_.insert(free_triangles_.end(),
-                           {live_fan[merge.a], live_fan[merge.d], live_fan[merge.b], live_fan[merge.c]});
-    journal_->record({Change::Kind::merge_edge, {p, gamma[merge.a], gamma[merge.b], VertexId::none()}});
-    for (int position : {merge.c, merge.a, merge.b}) own(position, upper);
-    own(merge.d, lower);
-    last_triangle_ = lower;
+  const std::size_t swap_count = scratch.swap_count();
+  if (journal_->recording()) {
+    for (std::size_t s = 0; s < swap_count; ++s) {
+      const RemovalScratch::Swap swap = scratch.swap(s);
+      journal_->record({Change::Kind::flip, {gamma[swap.y], p, gamma[swap.x], gamma[swap.z]}});
+    }
+    if (merge.on_edge)
+      journal_->record({Change::Kind::merge_edge, {p, gamma[merge.a], gamma[merge.b], VertexId::none()}});
+    else
+      journal_->record({Change::Kind::merge_triangle, {p, gamma[merge.a], gamma[merge.b], gamma[merge.c]}});
   }
+  stats_.deletion_swaps += swap_count;
   vertex_triangle_[p.value()] = TriangleId::none();
   --live_vertex_count_;
 
   // Write each cell once, with its neighbours: another cell's slot across a
   // diagonal, the star's outer neighbour across an edge of Gamma, which is
-  // pointed back at the cell.
-  const int cell_total = static_cast<int>(cells.size());
-  for (int c = 0; c < cell_total; ++c) {
-    const TriangleId slot = slot_of_cell[c];
-    assert(!slot.is_none());  // The plan names every cell once: a swap's or the merge's.
-    TriangleRecord& record = triangles_[slot.value()];
-    const auto& cell = cells[c];
-    for (int i = 0, from = rotation[c]; i < 3; ++i, from = from == 2 ? 0 : from + 1) {
-      record.vertices[i] = gamma[cell.corner[from]];
-      const int u = cell.across[from];
-      if (u >= 0) {
-        record.neighbours[i] = slot_of_cell[u];
-      } else {
-        const int edge = cell.corner[from == 2 ? 0 : from + 1];  // Gamma's edge from this position to the next.
-        const TriangleId outside = scratch.outer[edge];
-        record.neighbours[i] = outside;
-        if (!outside.is_none()) triangles_[outside.value()].neighbours[outer_index[edge]] = slot;
+  // pointed back at the cell. rotation[c] is the corner of cell c that its
+  // triangle starts with (the flip's x, or the merge's first).
+  auto write_cells = [&](const auto* rotation) {
+    const int cell_total = static_cast<int>(cells.size());
+    for (int c = 0; c < cell_total; ++c) {
+      const TriangleId slot = slot_of_cell[c];
+      assert(!slot.is_none());  // The plan names every cell once: a swap's or the merge's.
+      TriangleRecord& record = triangles_[slot.value()];
+      const auto& cell = cells[c];
+      for (int i = 0, from = rotation[c]; i < 3; ++i, from = from == 2 ? 0 : from + 1) {
+        record.vertices[i] = gamma[cell.corner[from]];
+        const int u = cell.across[from];
+        if (u >= 0) {
+          record.neighbours[i] = slot_of_cell[u];
+        } else {
+          const int edge = cell.corner[from == 2 ? 0 : from + 1];  // Gamma's edge from this position to the next.
+          const TriangleId outside = scratch.outer[edge];
+          record.neighbours[i] = outside;
+          if (!outside.is_none()) triangles_[outside.value()].neighbours[outer_index[edge]] = slot;
+        }
       }
     }
+  };
+
+  if (rewrites_in_place()) {
+    // Each flip_edge(pxy) rewrites the slots of pxy and pyz; the merge takes
+    // one slot off the free list (two on an edge) and gives back the star
+    // triangles left: place_in_place() says which slot each cell ends in,
+    // and the plan of a tree's leaf has said it already.
+    auto place = [&](const auto* slot_from, const auto* released, const auto* owner, const auto* rotation) {
+      const TriangleId taken[2] = {take_slot(), merge.on_edge ? take_slot() : TriangleId::none()};
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const int from = slot_from[c];
+        slot_of_cell[c] = from >= 0 ? scratch.fan[from] : taken[~from];
+      }
+      const TriangleId given_back[4] = {scratch.fan[released[0]], scratch.fan[released[1]], scratch.fan[released[2]],
+                                        merge.on_edge ? scratch.fan[released[3]] : TriangleId::none()};
+      const int given = merge.on_edge ? 4 : 3;
+      for (int r = 0; r < given; ++r) triangles_[given_back[r].value()].vertices[0] = VertexId::none();
+      free_triangles_.insert(free_triangles_.end(), given_back, given_back + given);
+      for (int i = 0; i < k; ++i)
+        if (owner[i] >= 0) own(i, slot_of_cell[owner[i]]);
+      last_triangle_ = taken[merge.on_edge ? 1 : 0];
+      write_cells(rotation);
+    };
+    if (const RemovalScratch::PlannedUnswap* plan = scratch.plan) {
+      place(plan->slot_from.data(), plan->released.data(), plan->owner.data(), plan->rotation.data());
+    } else {
+      scratch.live.resize(gamma.size());
+      scratch.slot_from.resize(cells.size());
+      scratch.rotation.resize(cells.size());
+      scratch.released.resize(4);
+      scratch.owner.resize(gamma.size());
+      RemovalScratch::place_in_place(cells.data(), gamma.size(), scratch.swaps.data(), swap_count, merge,
+                                     scratch.live.data(), scratch.slot_from.data(), scratch.released.data(),
+                                     scratch.rotation.data(), scratch.owner.data());
+      place(scratch.slot_from.data(), scratch.released.data(), scratch.owner.data(), scratch.rotation.data());
+    }
+  } else {
+    // With the history DAG (a removal it does not follow) each flip takes
+    // two slots off the free list and gives back those of pxy and pyz.
+    for (int i = 0; i < k; ++i) triangles_[scratch.fan[i].value()].vertices[0] = VertexId::none();
+    auto& live_fan = scratch.live_fan;
+    live_fan.assign(scratch.fan.begin(), scratch.fan.end());
+    auto& rotation = scratch.rotation;
+    rotation.resize(cells.size());
+    auto rotation_of = [&](int cell, int position) {
+      const auto& c = cells[cell].corner;
+      return c[0] == position ? 0 : (c[1] == position ? 1 : 2);
+    };
+    for (std::size_t s = 0; s < swap_count; ++s) {
+      // flip_edge(pxy) makes (x, y, z) then (x, z, p) off the free list.
+      const RemovalScratch::Swap swap = scratch.swap(s);
+      const TriangleId cell_slot = take_slot(), star_slot = take_slot();
+      free_triangles_.push_back(live_fan[swap.x]);
+      free_triangles_.push_back(live_fan[swap.y]);
+      slot_of_cell[swap.cell] = cell_slot;
+      rotation[swap.cell] = rotation_of(swap.cell, swap.x);
+      live_fan[swap.x] = star_slot;
+      // flip_edge() points x, y and z at the cell; x and z lie on the edge
+      // shared with the parent cell, whose own swap or merge comes later and
+      // points them at the parent, so only y's is the last word.
+      own(swap.y, cell_slot);
+    }
+    if (!merge.on_edge) {
+      // merge_triangle: (a, b, c) from (p, a, b), (p, b, c), (p, c, a).
+      const TriangleId merged = take_slot();
+      slot_of_cell[merge.cell] = merged;
+      rotation[merge.cell] = rotation_of(merge.cell, merge.a);
+      free_triangles_.insert(free_triangles_.end(), {live_fan[merge.a], live_fan[merge.b], live_fan[merge.c]});
+      for (int position : {merge.a, merge.b, merge.c}) own(position, merged);
+      last_triangle_ = merged;
+    } else {
+      // merge_edge: (c, a, b) and (d, b, a) from (p, a, d), (p, d, b), (p, b, c), (p, c, a).
+      const TriangleId upper = take_slot(), lower = take_slot();
+      slot_of_cell[merge.cell] = upper;
+      slot_of_cell[merge.other_cell] = lower;
+      rotation[merge.cell] = rotation_of(merge.cell, merge.c);
+      rotation[merge.other_cell] = rotation_of(merge.other_cell, merge.d);
+      free_triangles_.insert(free_triangles_.end(),
+                             {live_fan[merge.a], live_fan[merge.d], live_fan[merge.b], live_fan[merge.c]});
+      for (int position : {merge.c, merge.a, merge.b}) own(position, upper);
+      own(merge.d, lower);
+      last_triangle_ = lower;
+    }
+    write_cells(rotation.data());
   }
 
   // What a slot watch (set_slot_watch) is told: every slot this wrote, as

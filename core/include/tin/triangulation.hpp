@@ -158,6 +158,7 @@ class PointBuckets;
 class Journal;
 class WalkStarts;
 class SlotEvents;
+struct RemovalScratch;
 
 class Triangulation {
  public:
@@ -472,7 +473,6 @@ class Triangulation {
   std::uint64_t requests_ = 0;                    // t: insertions and deletions requested so far.
   std::uint64_t requests_at_reorganization_ = 0;  // t0.
   std::uint64_t changes_in_update_ = 0;
-  struct RemovalScratch;
   std::unique_ptr<RemovalScratch> removal_scratch_;  // remove()'s buffers, reused.
 
   Statistics stats_;
