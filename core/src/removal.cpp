@@ -317,10 +317,12 @@ void Triangulation::gather_star(VertexId p) {
   scratch.fan.resize(k);
   scratch.outer.resize(k);
   std::size_t at = 0;
+  scratch.frames = 0;
   auto put = [&](const RemovalScratch::StarStep& step) {
     scratch.fan[at] = step.triangle;
     scratch.gamma[at] = step.vertex;
     scratch.outer[at] = step.outer;
+    scratch.frames += is_frame(step.vertex);
     ++at;
   };
   for (const RemovalScratch::StarStep& step : ahead_steps) put(step);
@@ -360,8 +362,7 @@ void Triangulation::remove_vertex(VertexId p, bool dag_follows) {
     for (VertexId q : gamma)
       if (!is_frame(q)) scratch.finite.push_back(q);
   };
-  std::size_t frames = 0;
-  for (VertexId q : gamma) frames += is_frame(q);
+  const std::size_t frames = scratch.frames;
   if (shuffle_always) {
     gather_finite();
     std::shuffle(scratch.finite.begin(), scratch.finite.end(), random_);

@@ -29,6 +29,7 @@ struct RemovalScratch {
   // across the edge of Gamma is outer[i] (none on the frame's own edges), and
   // fan[i] is that neighbour's neighbour number outer_index[i] (rewrite_star).
   std::vector<VertexId> gamma;
+  std::size_t frames = 0;  // How many of Gamma's vertices are the frame's.
   std::vector<TriangleId> fan;
   std::vector<TriangleId> outer;
   std::vector<int> outer_index;

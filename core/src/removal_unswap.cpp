@@ -316,11 +316,16 @@ void Triangulation::rewrite_star(VertexId p) {
         const int from = slot_from[c];
         slot_of_cell[c] = from >= 0 ? scratch.fan[from] : taken[~from];
       }
-      const TriangleId given_back[4] = {scratch.fan[released[0]], scratch.fan[released[1]], scratch.fan[released[2]],
-                                        merge.on_edge ? scratch.fan[released[3]] : TriangleId::none()};
+      // The slots given back, marked dead, then onto the free list at once
+      // (its range insert, out of line, was a thirtieth of a removal).
       const int given = merge.on_edge ? 4 : 3;
-      for (int r = 0; r < given; ++r) triangles_[given_back[r].value()].vertices[0] = VertexId::none();
-      free_triangles_.insert(free_triangles_.end(), given_back, given_back + given);
+      const std::size_t listed = free_triangles_.size();
+      free_triangles_.resize(listed + static_cast<std::size_t>(given));
+      TriangleId* const given_back = free_triangles_.data() + listed;
+      for (int r = 0; r < given; ++r) {
+        given_back[r] = scratch.fan[released[r]];
+        triangles_[given_back[r].value()].vertices[0] = VertexId::none();
+      }
       for (int i = 0; i < k; ++i)
         if (owner[i] >= 0) own(i, slot_of_cell[owner[i]]);
       last_triangle_ = taken[merge.on_edge ? 1 : 0];
