@@ -113,7 +113,8 @@ struct RemovalScratch {
 
   // The same for one triangulation of a small star and every root, worked
   // out once with the functions above (removal_trees.cpp): for a star
-  // decided by a tree, plan_unswap copies them instead of walking the order.
+  // decided by a tree, plan_unswap() looks its plan up instead of walking
+  // the order, and rewrite_star() reads the slots from it.
   struct PlannedUnswap {
     std::int8_t swap_count;
     std::array<std::array<std::int8_t, 4>, kMaxTreeDegree - 3> swaps;  // cell, x, y, z.
@@ -127,7 +128,8 @@ struct RemovalScratch {
   // the edge opposite corner i of cell c, 3 (k - 2) + 3c + i.
   const PlannedUnswap* leaf_plans = nullptr;
   static std::size_t plan_index(UnswapRoot root, std::size_t cell_count) {
-    return (root.on_edge ? 3 * cell_count : 0) + 3 * static_cast<std::size_t>(root.cell) + static_cast<std::size_t>(root.corner);
+    return (root.on_edge ? 3 * cell_count : 0) + 3 * static_cast<std::size_t>(root.cell) +
+           static_cast<std::size_t>(root.corner);
   }
   // The plans of a quadrilateral's two triangulations (kQuadCells).
   static const PlannedUnswap* quad_plans(int diagonal);

@@ -28,7 +28,7 @@
 // triangulation (plan_unswaps): which swaps in which order, and which slot
 // each cell takes when they are made in place. They depend on the leaf and
 // on where p lies only, so a removal looks them up instead of walking the
-// order (a tenth of a removal).
+// order (a seventh of a uniform removal's instructions).
 #include <algorithm>
 #include <array>
 #include <bit>

@@ -17,6 +17,7 @@
 // once, the same journal entries (undo replays them as flips) and the same
 // destroyed and created triangles, without the k - 3 intermediate pairs of
 // triangles that the flips make and unmake.
+#include <array>
 #include <cassert>
 
 #include "frame_predicates.hpp"
@@ -249,8 +250,16 @@ void Triangulation::rewrite_star(VertexId p) {
   // Which neighbour of each outer triangle is the star's, read before any
   // slot is rewritten (an outer triangle may border two star triangles); the
   // records were prefetched with the star, and D_Gamma was found meanwhile.
-  auto& outer_index = scratch.outer_index;
-  outer_index.resize(gamma.size());
+  // A star of at most kMaxEarDegree triangles (nearly every one) keeps these
+  // two on the stack: the vectors' resize and fill were calls each removal.
+  constexpr std::size_t kOnStack = kMaxEarDegree;
+  std::array<int, kOnStack> outer_index_here;
+  std::array<TriangleId, kOnStack> slot_of_cell_here;  // Each none to begin with.
+  int* const outer_index = gamma.size() <= kOnStack ? outer_index_here.data()
+                                                    : (scratch.outer_index.resize(gamma.size()), scratch.outer_index.data());
+  TriangleId* const slot_of_cell =
+      cells.size() <= kOnStack ? slot_of_cell_here.data()
+                               : (scratch.slot_of_cell.assign(cells.size(), TriangleId::none()), scratch.slot_of_cell.data());
   for (int i = 0; i < k; ++i)
     outer_index[i] = scratch.outer[i].is_none() ? -1 : index_of_neighbour(scratch.outer[i], scratch.fan[i]);
 
@@ -261,8 +270,6 @@ void Triangulation::rewrite_star(VertexId p) {
     for (int i = 0; i < k; ++i)
       if (!is_frame(gamma[i]) && !is_frame(gamma[(i + 1) % k])) slot_events_->killed(scratch.fan[i]);
 
-  auto& slot_of_cell = scratch.slot_of_cell;
-  slot_of_cell.assign(cells.size(), TriangleId::none());
   const RemovalScratch::Merge& merge = scratch.merge;
   const std::size_t swap_count = scratch.swap_count();
   if (journal_->recording()) {
@@ -398,7 +405,7 @@ void Triangulation::rewrite_star(VertexId p) {
   // make_triangle(), release_triangle() and relink() tell it.
   if (watch_slots_) {
     written_slots_.insert(written_slots_.end(), scratch.fan.begin(), scratch.fan.end());
-    written_slots_.insert(written_slots_.end(), slot_of_cell.begin(), slot_of_cell.end());
+    written_slots_.insert(written_slots_.end(), slot_of_cell, slot_of_cell + cells.size());
     for (const TriangleId outside : scratch.outer)
       if (!outside.is_none()) written_slots_.push_back(outside);
   }
@@ -408,7 +415,7 @@ void Triangulation::rewrite_star(VertexId p) {
   stats_.triangles_created += made;
   changes_in_update_ += made;
   if (options_.record_changes)
-    for (const TriangleId slot : slot_of_cell) slot_events_->made(slot);
+    for (std::size_t c = 0; c < cells.size(); ++c) slot_events_->made(slot_of_cell[c]);
 }
 
 }  // namespace tin
