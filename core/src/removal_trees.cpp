@@ -63,9 +63,10 @@ using Leaf = std::array<LeafCell, kMaxTreeDegree - 2>;  // k - 2 of them used.
 
 struct StarTree {
   std::vector<TreeNode> nodes;  // The root first.
-  std::vector<Leaf> leaves;     // By triangulation index.
-  // UnSwap's plans, 6 (k - 2) a leaf (RemovalScratch::plan_index), by
-  // triangulation index.
+  // By triangulation index: each leaf's k - 2 cells, as a removal's scratch
+  // holds them (copied whole), and its UnSwap plans, 6 (k - 2) of them
+  // (RemovalScratch::plan_index).
+  std::vector<RemovalScratch::Cell> cells;
   std::vector<RemovalScratch::PlannedUnswap> plans;
 };
 
@@ -171,7 +172,6 @@ class TreeBuilder {
 
   StarTree build() {
     StarTree tree;
-    for (const auto& t : triangulations_) tree.leaves.push_back(cells_of(t));
     Candidates all;
     for (std::size_t t = 0; t < triangulations_.size(); ++t) all[t] = true;
     const std::int16_t root = grow(all, tree);
@@ -179,10 +179,12 @@ class TreeBuilder {
     (void)root;
     const std::size_t cell_count = static_cast<std::size_t>(k_ - 2);
     std::vector<RemovalScratch::Cell> cells(cell_count);
-    for (const Leaf& leaf : tree.leaves) {
+    for (const auto& t : triangulations_) {
+      const Leaf leaf = cells_of(t);
       for (std::size_t c = 0; c < cell_count; ++c)
         for (int i = 0; i < 3; ++i) cells[c].corner[i] = leaf[c].corner[i], cells[c].across[i] = leaf[c].across[i];
       plan_unswaps(static_cast<std::size_t>(k_), cells, tree.plans);
+      tree.cells.insert(tree.cells.end(), cells.begin(), cells.end());
     }
     return tree;
   }
@@ -294,14 +296,10 @@ bool Triangulation::star_delaunay_by_tree() {
     next = sign == Sign::positive ? node.positive : node.negative;
   } while (next >= 0);
   if (next == kUndecided) return false;
-  const Leaf& leaf = tree.leaves[~next];
-  scratch.leaf_plans = &tree.plans[static_cast<std::size_t>(~next) * 6 * static_cast<std::size_t>(k - 2)];
-  scratch.cells.resize(k - 2);
-  for (int c = 0; c < k - 2; ++c) {
-    RemovalScratch::Cell& cell = scratch.cells[c];
-    for (int i = 0; i < 3; ++i) cell.corner[i] = leaf[c].corner[i], cell.across[i] = leaf[c].across[i];
-    cell.side_of_p.fill(RemovalScratch::kSideUnknown);
-  }
+  const std::size_t leaf = static_cast<std::size_t>(~next), cell_count = static_cast<std::size_t>(k - 2);
+  scratch.leaf_plans = &tree.plans[leaf * 6 * cell_count];
+  const auto first_cell = tree.cells.begin() + static_cast<std::ptrdiff_t>(leaf * cell_count);
+  scratch.cells.assign(first_cell, first_cell + static_cast<std::ptrdiff_t>(cell_count));
   return true;
 }
 
